@@ -1,0 +1,35 @@
+# progression-curriculum: every target installs what it needs first.
+PY      := .venv/bin/python
+STAMP   := .venv/.installed
+export MUJOCO_GL ?= disable
+
+.PHONY: help install run test test-full bench figures clean
+
+help:  ## list the targets
+	@grep -E '^[a-z-]+:.*##' $(MAKEFILE_LIST) | awk -F':.*## ' '{printf "  make %-10s %s\n", $$1, $$2}'
+
+install: $(STAMP)  ## create .venv and install the project (editable) with its test extras
+
+$(STAMP): pyproject.toml constraints.txt
+	test -x $(PY) || python3.11 -m venv .venv || python3 -m venv .venv
+	$(PY) -m pip install --quiet --upgrade pip
+	$(PY) -m pip install --quiet -c constraints.txt -e '.[test]'
+	touch $(STAMP)
+
+run: $(STAMP)  ## install if needed, then run the default experiment
+	$(PY) train.py
+
+test: $(STAMP)  ## the fast test suite
+	$(PY) -m pytest -q
+
+test-full: $(STAMP)  ## every test, the slow ones included
+	$(PY) -m pytest -q -m "slow or not slow"
+
+bench: $(STAMP)  ## benchmarks that print figures (env throughput)
+	$(PY) scripts/bench_envs.py
+
+figures: $(STAMP)  ## the paper's figures that need no runs (Figure 2)
+	$(PY) scripts/plot_progressions.py --out results/figures
+
+clean:  ## remove the virtual environment and caches
+	rm -rf .venv .pytest_cache .hypothesis

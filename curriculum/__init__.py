@@ -1,0 +1,21 @@
+"""The paper's curriculum framework: progression functions, mapping functions, noise on
+the mapping, per-worker parameters and the gymnasium wrapper that ties them to an env.
+
+Only numpy and scipy are needed here; nothing in this package imports SB3 or torch.
+"""
+
+from curriculum.mapping import Interpolate, Mapping, Switch
+from curriculum.noise import make_noise
+from curriculum.progression import Constant, Exponential, Friction, Linear, Progression
+
+__all__ = [
+    "Constant",
+    "Exponential",
+    "Friction",
+    "Interpolate",
+    "Linear",
+    "Mapping",
+    "Progression",
+    "Switch",
+    "make_noise",
+]

@@ -1,0 +1,180 @@
+"""Progression functions: ``complexity(t) -> c in [0, 1]`` and ``update(performance)``.
+
+``t`` counts the environment steps of the worker holding the progression; ``update`` is
+called once per finished episode of that worker. Fixed progressions (``Linear``,
+``Exponential``, ``Constant``) ignore ``update``; the adaptive ``Friction`` ignores ``t``.
+Every progression round-trips through ``state_dict()`` / ``load_state_dict()`` and pickles.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from curriculum._check import finite, one_of, positive
+
+
+class Progression:
+    """Interface of every progression function."""
+
+    def complexity(self, t: int) -> float:
+        raise NotImplementedError
+
+    def update(self, performance: float) -> None:
+        finite("performance", performance)
+
+    def state_dict(self) -> dict:
+        return {}
+
+    def load_state_dict(self, state: dict) -> None:
+        pass
+
+    @staticmethod
+    def _check_t(t) -> None:
+        if t < 0:
+            raise ValueError(f"t must be >= 0, got {t!r}")
+
+
+class Constant(Progression):
+    """Always the same complexity; ``Constant()`` is the target task alone (c = 1)."""
+
+    def __init__(self, value: float = 1.0):
+        value = finite("value", value)
+        if not 0.0 <= value <= 1.0:
+            raise ValueError(f"value must lie in [0, 1], got {value!r}")
+        self.value = value
+
+    def complexity(self, t: int) -> float:
+        self._check_t(t)
+        return self.value
+
+
+class Linear(Progression):
+    """``c = min(t / t_end, 1)`` (paper Eq. 4.5)."""
+
+    def __init__(self, t_end: float):
+        self.t_end = positive("t_end", t_end)
+
+    def complexity(self, t: int) -> float:
+        self._check_t(t)
+        return min(t / self.t_end, 1.0)
+
+
+class Exponential(Progression):
+    """``c = (1 - exp(-x/s)) / (1 - exp(-1/s))`` with ``x = min(t / t_end, 1)``.
+
+    The paper's Eq. 4.6 with the sign of ``s`` flipped (SPEC §1): positive ``s`` rises
+    steeply first and slows later, negative ``s`` starts slowly; ``|s| -> inf`` tends to
+    the linear progression.
+    """
+
+    def __init__(self, t_end: float, s: float):
+        self.t_end = positive("t_end", t_end)
+        self.s = finite("s", s)
+        if self.s == 0:
+            raise ValueError("s must be non-zero, got 0")
+
+    def complexity(self, t: int) -> float:
+        self._check_t(t)
+        x = min(t / self.t_end, 1.0)
+        # expm1 keeps full precision when |s| is large (the linear limit).
+        c = math.expm1(-x / self.s) / math.expm1(-1.0 / self.s)
+        return min(max(c, 0.0), 1.0)
+
+
+FORMULATIONS = ("sampling", "monotonic", "speed")
+
+
+class Friction(Progression):
+    """The friction-based progression (paper Eqs. fbp, fbp.sp, fbp.fr).
+
+    A box slides with speed ``s`` (starting at 1); each finished episode brings the
+    friction coefficient ``mu = (p - p_oldest) / interval``, where ``p_oldest`` is the
+    performance ``interval`` updates ago, and ``s <- clip(s - m g mu, 0, 1)``. The window
+    starts filled with ``initial_performance`` (the performance of an agent that does
+    nothing), so the progression moves from the first episode on.
+
+    ``m g = 1 / (target_performance - initial_performance)``, from the paper's theorem:
+    without clipping, the speed reaches 0 exactly when the mean of the last ``interval``
+    performances exceeds ``initial_performance`` by ``target - initial`` (SPEC §1).
+
+    Formulations: ``sampling`` ``c = 1 - U(min_speed, speed)`` (the paper's default),
+    ``monotonic`` ``c = 1 - min_speed``, ``speed`` ``c = 1 - speed``.
+    O(1) time per update, O(interval) memory (a ring buffer).
+    """
+
+    def __init__(
+        self,
+        interval: int,
+        target_performance: float,
+        initial_performance: float = 0.0,
+        formulation: str = "sampling",
+        seed=None,
+    ):
+        if int(interval) != interval or interval < 1:
+            raise ValueError(f"interval must be an integer >= 1, got {interval!r}")
+        self.interval = int(interval)
+        self.target_performance = finite("target_performance", target_performance)
+        self.initial_performance = finite("initial_performance", initial_performance)
+        if self.target_performance <= self.initial_performance:
+            raise ValueError(
+                f"target_performance must be > initial_performance, got "
+                f"{self.target_performance!r} <= {self.initial_performance!r}"
+            )
+        self.formulation = one_of("formulation", formulation, FORMULATIONS)
+        self.mg = 1.0 / (self.target_performance - self.initial_performance)
+        self.speed = 1.0
+        self.min_speed = 1.0
+        self._window = np.full(self.interval, self.initial_performance, dtype=float)
+        self._head = 0  # index of the oldest value, the one `interval` updates ago
+        self._rng = np.random.default_rng(seed)
+
+    def update(self, performance: float) -> None:
+        p = finite("performance", performance)
+        mu = (p - self._window[self._head]) / self.interval
+        self.speed = min(max(self.speed - self.mg * mu, 0.0), 1.0)
+        self.min_speed = min(self.min_speed, self.speed)
+        self._window[self._head] = p
+        self._head = (self._head + 1) % self.interval
+
+    def complexity(self, t: int = 0) -> float:
+        self._check_t(t)
+        if self.formulation == "speed":
+            return 1.0 - self.speed
+        if self.formulation == "monotonic":
+            return 1.0 - self.min_speed
+        return 1.0 - self._rng.uniform(self.min_speed, self.speed)
+
+    @property
+    def window(self) -> np.ndarray:
+        """The last ``interval`` performances, oldest first."""
+        return np.roll(self._window, -self._head)
+
+    def state_dict(self) -> dict:
+        return {
+            "speed": self.speed,
+            "min_speed": self.min_speed,
+            "window": self.window.tolist(),
+            "rng": self._rng.bit_generator.state,
+        }
+
+    def load_state_dict(self, state: dict) -> None:
+        window = np.asarray(state["window"], dtype=float)
+        if window.shape != (self.interval,):
+            raise ValueError(
+                f"state window has {window.size} values, interval is {self.interval}"
+            )
+        self.speed = float(state["speed"])
+        self.min_speed = float(state["min_speed"])
+        self._window = window.copy()
+        self._head = 0
+        self._rng.bit_generator.state = state["rng"]
+
+
+def make_progression(kind: str, **kwargs) -> Progression:
+    """Build a progression by name: ``none``, ``linear``, ``exponential``, ``friction``."""
+    kinds = {"none": Constant, "linear": Linear, "exponential": Exponential,
+             "friction": Friction}
+    one_of("progression", kind, kinds)
+    return kinds[kind](**kwargs)
