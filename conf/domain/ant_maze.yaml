@@ -1,0 +1,14 @@
+# Ant U maze (SPEC §2): gymnasium-robotics AntMaze v5, 4 m cells, success radius 1 m.
+name: ant_maze
+env: {}
+mapping:
+  start_distance: {easy: 1.0, hard: 6.0}    # cells along the corridor to the goal
+performance: return
+initial_performance: 0.0
+target_performance: 0.5
+eval:
+  episodes: 10
+  metric: success
+workers: 8
+friction:
+  min_interval: 5

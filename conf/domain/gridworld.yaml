@@ -1,0 +1,14 @@
+# Grid-world maze (SPEC §2). Layout and rewards are the paper's, as read in SPEC.
+name: gridworld
+env: {}                       # keyword overrides for envs.make (e.g. layout: [...])
+mapping:                      # curriculum.mapping: easy at c = 0, hard at c = 1
+  start_distance: {easy: 1.0, hard: 14.0}   # path distance to the treasure
+performance: clipped_return   # the return clipped below at 0
+initial_performance: 0.0      # an agent that does nothing: -50, clipped to 0
+target_performance: 151.0     # smallest return of a successful episode (200 - 49)
+eval:
+  episodes: 1                 # deterministic env and policy: one episode from S
+  metric: return
+workers: 4                    # the paper's grid world used 4 workers
+friction:
+  min_interval: 20            # episodes; chosen (the paper gives none)

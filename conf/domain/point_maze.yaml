@@ -1,0 +1,14 @@
+# Point-mass G maze (SPEC §2); physics in envs/maze.py's docstring.
+name: point_maze
+env: {}
+mapping:
+  start_distance: {easy: 1.0, hard: 16.0}   # cells along the corridor to the goal
+performance: return           # 1 on reaching the goal, else 0
+initial_performance: 0.0
+target_performance: 0.5       # half of the optimal performance
+eval:
+  episodes: 30                # starts uniform over the free space
+  metric: success
+workers: 8
+friction:
+  min_interval: 10
