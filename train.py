@@ -1,13 +1,26 @@
-"""Entry point for training runs.
-
-The Hydra-configured runner (``python train.py domain=... progression=...``) arrives
-with the training issue; until then this placeholder says so and exits cleanly.
-"""
+"""Train one run: ``python train.py domain=point_maze progression=friction seed=3``.
+Sweeps: ``python train.py -m domain=gridworld,point_maze seed=0,1,2`` (add
+``hydra/launcher=joblib`` for parallel jobs, ``hydra/launcher=slurm`` for a cluster)."""
 
 import sys
+from pathlib import Path
+
+import hydra
+from hydra.core.hydra_config import HydraConfig
+from omegaconf import DictConfig
+
+from runner import ConfigError
+from runner.run import run
+
+
+@hydra.main(version_base="1.3", config_path="conf", config_name="config")
+def main(cfg: DictConfig) -> float:
+    try:
+        return run(cfg, out_dir=Path(HydraConfig.get().runtime.output_dir))
+    except ConfigError as e:
+        print(e, file=sys.stderr)
+        sys.exit(2)
+
 
 if __name__ == "__main__":
-    print("train.py: the Hydra training runner is not built yet (see the training issue). "
-          "The framework (curriculum/) and the domains (envs/) are usable from Python; "
-          "`make test` checks them.")
-    sys.exit(0)
+    main()

@@ -12,3 +12,8 @@ eval:
 workers: 8
 friction:
   min_interval: 5
+budgets:                      # total env steps per run, by budget (conf/budget/)
+  smoke: 4096
+  quick: 2000000
+  paper: 10000000
+ppo: {}                       # overrides of conf/algo/ppo.yaml for this domain

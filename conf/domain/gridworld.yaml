@@ -12,3 +12,8 @@ eval:
 workers: 4                    # the paper's grid world used 4 workers
 friction:
   min_interval: 20            # episodes; chosen (the paper gives none)
+budgets:                      # total env steps per run, by budget (conf/budget/)
+  smoke: 2048
+  quick: 200000
+  paper: 1000000
+ppo: {}                       # overrides of conf/algo/ppo.yaml for this domain

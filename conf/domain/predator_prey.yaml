@@ -13,3 +13,8 @@ eval:
 workers: 8
 friction:
   min_interval: 10
+budgets:                      # total env steps per run, by budget (conf/budget/)
+  smoke: 4096
+  quick: 500000
+  paper: 5000000
+ppo: {}                       # overrides of conf/algo/ppo.yaml for this domain

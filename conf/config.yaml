@@ -1,0 +1,29 @@
+# python train.py domain=<name> progression=<name> [baseline=...] [noise=...] [budget=...]
+defaults:
+  - domain: gridworld
+  - progression: friction
+  - baseline: none
+  - noise: none
+  - budget: quick
+  - algo: ppo
+  - _self_
+
+seed: 0
+workers: ${domain.workers}      # parallel workers, each with its own progression
+vec_env: dummy                  # dummy | subproc (subproc is the design; dummy is faster on 2 cores)
+total_steps: ${domain.budgets[${budget.name}]}   # env steps over all workers
+eval_every: ${budget.eval_every}                 # env steps between evaluations (null: total/evals)
+eval_episodes: ${oc.select:budget.eval_episodes,${domain.eval.episodes}}
+checkpoint_every: null          # env steps between checkpoints (null: at every evaluation)
+progress_bar: true
+method: ${method:${progression.label},${baseline.name},${noise.kind},${workers},${domain.workers}}
+out_dir: outputs/${domain.name}/${method}/seed=${seed}
+
+hydra:
+  run:
+    dir: ${out_dir}
+  sweep:
+    dir: outputs
+    subdir: ${domain.name}/${method}/seed=${seed}
+  job:
+    chdir: false

@@ -1,0 +1,2 @@
+# Noise on the mapping (curriculum.noise); parameters at their documented defaults.
+kind: random

@@ -1,0 +1,7 @@
+# Per-worker intervals from min_interval to ratio * min_interval (ratio null: 10 with
+# more than 4 workers, 3 otherwise). Target and initial performance come from the domain.
+name: friction
+formulation: sampling    # sampling | monotonic | speed
+label: friction_${progression.formulation}
+min_interval: ${domain.friction.min_interval}
+ratio: null

@@ -1,0 +1,141 @@
+"""Config checks, run naming, and the per-worker curriculum built from a config.
+
+Everything here takes a plain OmegaConf ``DictConfig`` and knows nothing of Hydra's
+runtime, so tests and notebooks call it directly."""
+
+from __future__ import annotations
+
+import numpy as np
+from omegaconf import DictConfig, OmegaConf
+
+from curriculum.mapping import Mapping
+from curriculum.noise import NOISE_KINDS, make_noise
+from curriculum.parallel import exponential_slopes, friction_intervals
+from curriculum.performance import PERFORMANCE
+from curriculum.progression import FORMULATIONS, Constant, Exponential, Friction, Linear
+
+PROGRESSIONS = ("none", "linear", "exponential", "friction")
+VEC_ENVS = ("dummy", "subproc")
+# Baselines and the domains they apply to (None: all). RCG needs start states that can
+# be set and reached by random actions: not predator-prey or HFO (an opponent moves).
+BASELINES = {"none": None}
+
+
+class ConfigError(ValueError):
+    """A bad configuration value, reported as one line naming the key."""
+
+
+def method_name(label: str, baseline: str, noise: str, workers, default_workers) -> str:
+    """The run's method folder: the baseline's name, or the progression's label with
+    ``_noise-<kind>`` and ``_w<workers>`` (when not the domain's default) appended."""
+    if baseline != "none":
+        return str(baseline)
+    name = str(label)
+    if noise != "none":
+        name += f"_noise-{noise}"
+    if int(workers) != int(default_workers):
+        name += f"_w{int(workers)}"
+    return name
+
+
+def register_resolvers() -> None:
+    if not OmegaConf.has_resolver("method"):
+        OmegaConf.register_new_resolver("method", method_name)
+
+
+def _fail(key, value, allowed) -> None:
+    raise ConfigError(f"config error: {key}={value!r} is invalid; allowed: {allowed}")
+
+
+def validate(cfg: DictConfig) -> None:
+    """Stop at start-up, before any env is built, with one clear line."""
+    from envs import DOMAINS
+    if cfg.domain.name not in DOMAINS:
+        _fail("domain.name", cfg.domain.name, sorted(DOMAINS))
+    for key in ("total_steps", "workers", "eval_episodes"):
+        v = cfg[key]
+        if not isinstance(v, int) or isinstance(v, bool) or v < 1:
+            _fail(key, v, "an integer >= 1")
+    if not isinstance(cfg.seed, int) or cfg.seed < 0:
+        _fail("seed", cfg.seed, "an integer >= 0")
+    if cfg.vec_env not in VEC_ENVS:
+        _fail("vec_env", cfg.vec_env, list(VEC_ENVS))
+    for key in ("eval_every", "checkpoint_every"):
+        v = cfg.get(key)
+        if v is not None and (not isinstance(v, int) or v < 1):
+            _fail(key, v, "null or an integer >= 1")
+    p = cfg.progression
+    if p.name not in PROGRESSIONS:
+        _fail("progression.name", p.name, list(PROGRESSIONS))
+    if p.name == "friction":
+        if p.formulation not in FORMULATIONS:
+            _fail("progression.formulation", p.formulation, list(FORMULATIONS))
+        if not isinstance(p.min_interval, int) or p.min_interval < 1:
+            _fail("progression.min_interval", p.min_interval, "an integer >= 1")
+        if p.ratio is not None and p.ratio < 1:
+            _fail("progression.ratio", p.ratio, "null or a number >= 1")
+        d = cfg.domain
+        if d.target_performance <= d.initial_performance:
+            _fail("domain.target_performance", d.target_performance,
+                  f"a number > domain.initial_performance ({d.initial_performance})")
+    if p.name in ("linear", "exponential") and not 0 < p.t_end_fraction <= 1:
+        _fail("progression.t_end_fraction", p.t_end_fraction, "a number in (0, 1]")
+    if cfg.noise.kind not in NOISE_KINDS:
+        _fail("noise.kind", cfg.noise.kind, list(NOISE_KINDS))
+    if cfg.domain.performance not in PERFORMANCE:
+        _fail("domain.performance", cfg.domain.performance, sorted(PERFORMANCE))
+    b = cfg.baseline.name
+    if b not in BASELINES:
+        _fail("baseline", b, sorted(BASELINES))
+    if BASELINES[b] is not None and cfg.domain.name not in BASELINES[b]:
+        raise ConfigError(
+            f"config error: baseline={b} does not apply to domain={cfg.domain.name}: "
+            f"it needs start states that random actions can reach; it applies to "
+            f"{', '.join(BASELINES[b])}")
+    try:
+        Mapping.from_config(cfg.domain.mapping)
+    except ValueError as e:
+        raise ConfigError(f"config error: domain.mapping: {e}") from None
+
+
+def seeds(seed: int, workers: int) -> dict:
+    """Every random stream of a run from one SeedSequence: no overlap between runs
+    with adjacent seeds (SB3's seed + i would overlap)."""
+    children = np.random.SeedSequence(seed).spawn(2 * workers + 3)
+    ints = [int(c.generate_state(1)[0]) for c in children]
+    return {"env": ints[:workers], "progression": ints[workers:2 * workers],
+            "noise": ints[-3], "eval": ints[-2], "torch": ints[-1]}
+
+
+def worker_progressions(cfg: DictConfig) -> list[dict]:
+    """Each worker's progression as ``{"kind": ..., **kwargs}`` (plain, picklable)."""
+    p, n = cfg.progression, int(cfg.workers)
+    per_worker_steps = cfg.total_steps / n
+    if p.name == "none":
+        return [{"kind": "none"} for _ in range(n)]
+    if p.name == "linear":
+        return [{"kind": "linear", "t_end": p.t_end_fraction * per_worker_steps}] * n
+    if p.name == "exponential":
+        return [{"kind": "exponential", "t_end": p.t_end_fraction * per_worker_steps, "s": s}
+                for s in exponential_slopes(n, p.s_min, p.s_max)]
+    d = cfg.domain
+    seeds_ = seeds(cfg.seed, n)["progression"]
+    return [{"kind": "friction", "interval": i, "target_performance": float(d.target_performance),
+             "initial_performance": float(d.initial_performance),
+             "formulation": p.formulation, "seed": s}
+            for i, s in zip(friction_intervals(n, p.min_interval, p.ratio), seeds_)]
+
+
+def build_progression(spec: dict):
+    spec = dict(spec)
+    kind = spec.pop("kind")
+    return {"none": Constant, "linear": Linear, "exponential": Exponential,
+            "friction": Friction}[kind](**spec)
+
+
+def noise_for(cfg: DictConfig):
+    kind = cfg.noise.kind
+    if kind == "none":
+        return None
+    params = {k: v for k, v in OmegaConf.to_container(cfg.noise).items() if k != "kind"}
+    return make_noise(kind, seeds(cfg.seed, int(cfg.workers))["noise"], **params)

@@ -1,0 +1,111 @@
+"""Crash-safe run files: whole-line CSV appends that roll back to a checkpoint, and
+JSON written by rename."""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import os
+import platform
+import socket
+import subprocess
+from datetime import datetime, timezone
+from importlib import metadata
+from pathlib import Path
+
+PACKAGES = ("numpy", "scipy", "torch", "stable-baselines3", "gymnasium", "gymnasium-robotics",
+            "mujoco", "dm-control", "hydra-core", "omegaconf", "pandas")
+
+
+def write_atomic(path: Path, text: str) -> None:
+    path = Path(path)
+    tmp = path.with_name(f".{path.name}.tmp")
+    with open(tmp, "w") as f:
+        f.write(text)
+        f.flush()
+        os.fsync(f.fileno())
+    os.replace(tmp, path)
+
+
+def write_json(path: Path, obj) -> None:
+    write_atomic(path, json.dumps(obj, indent=2, default=str) + "\n")
+
+
+def read_json(path: Path):
+    return json.loads(Path(path).read_text())
+
+
+class CsvLog:
+    """A CSV whose every append is whole lines in one write, flushed and fsynced.
+
+    ``open(keep_rows)`` reopens an existing file: a trailing partial line (a crash in the
+    middle of a write) is dropped, and with ``keep_rows`` only the header and the first
+    ``keep_rows`` rows are kept (the rows a checkpoint knows about), so a resumed run
+    continues with neither gaps nor duplicates."""
+
+    def __init__(self, path: Path, fields: list[str] | None):
+        self.path = Path(path)
+        self.fields = list(fields) if fields is not None else None  # None: set later
+        self.rows = 0
+
+    def open(self, keep_rows: int | None = None) -> "CsvLog":
+        if self.path.exists() and keep_rows is not None:
+            lines = self.path.read_text().splitlines(keepends=True)
+            if lines and not lines[-1].endswith("\n"):
+                lines.pop()
+            if lines:
+                self.fields = next(csv.reader(lines[:1]))
+            body = lines[1:1 + keep_rows]
+            self.rows = len(body)
+            write_atomic(self.path, "".join(lines[:1] + body) if lines else self._header())
+        else:
+            write_atomic(self.path, self._header())
+            self.rows = 0
+        return self
+
+    def _header(self) -> str:
+        buf = io.StringIO()
+        csv.writer(buf, lineterminator="\n").writerow(self.fields)
+        return buf.getvalue()
+
+    def append(self, rows: list[dict]) -> None:
+        if not rows:
+            return
+        buf = io.StringIO()
+        w = csv.DictWriter(buf, self.fields, lineterminator="\n", extrasaction="ignore")
+        w.writerows(rows)
+        with open(self.path, "a") as f:
+            f.write(buf.getvalue())
+            f.flush()
+            os.fsync(f.fileno())
+        self.rows += len(rows)
+
+
+def _git(*args, cwd) -> str | None:
+    try:
+        out = subprocess.run(["git", *args], cwd=cwd, capture_output=True, text=True, timeout=10)
+        return out.stdout.strip() if out.returncode == 0 else None
+    except (OSError, subprocess.SubprocessError):
+        return None
+
+
+def now() -> str:
+    return datetime.now(timezone.utc).isoformat(timespec="seconds")
+
+
+def run_meta(repo: Path) -> dict:
+    versions = {}
+    for p in PACKAGES:
+        try:
+            versions[p] = metadata.version(p)
+        except metadata.PackageNotFoundError:
+            versions[p] = None
+    status = _git("status", "--porcelain", "--untracked-files=no", cwd=repo)
+    return {
+        "git_commit": _git("rev-parse", "HEAD", cwd=repo),
+        "git_dirty": bool(status) if status is not None else None,
+        "versions": versions,
+        "python": platform.python_version(),
+        "host": socket.gethostname(),
+    }

@@ -1,0 +1,172 @@
+import csv
+import json
+import subprocess
+import sys
+
+import pandas as pd
+import pytest
+
+from runner import ConfigError
+from runner.config import validate, worker_progressions
+from runner.run import Run, run
+from tests.conftest import REPO
+
+DOMAINS = ["gridworld", "predator_prey", "point_maze", "directional_point_maze", "ant_maze"]
+PROGRESSIONS = ["none", "linear", "exponential", "friction"]
+
+
+@pytest.mark.parametrize("domain", DOMAINS)
+@pytest.mark.parametrize("progression", PROGRESSIONS)
+def test_every_domain_and_progression_composes(compose_cfg, domain, progression):
+    cfg = compose_cfg(f"domain={domain}", f"progression={progression}", "budget=smoke")
+    validate(cfg)
+    specs = worker_progressions(cfg)
+    assert len(specs) == cfg.workers
+    if progression == "friction":
+        assert len({s["interval"] for s in specs}) == cfg.workers
+    assert cfg.out_dir.startswith(f"outputs/{domain}/")
+
+
+def _train(compose_cfg, tmp_path, *overrides):
+    cfg = compose_cfg("budget=smoke", *overrides)
+    out = tmp_path / "run"
+    final = run(cfg, out)
+    return cfg, out, final
+
+
+@pytest.mark.parametrize("domain,progression", [
+    *[("gridworld", p) for p in PROGRESSIONS],
+    *[(d, "friction") for d in DOMAINS[1:]],
+    ("point_maze", "exponential"), ("predator_prey", "none"),
+])
+def test_smoke_training_writes_the_run_folder(compose_cfg, tmp_path, domain, progression):
+    cfg, out, final = _train(compose_cfg, tmp_path, f"domain={domain}",
+                             f"progression={progression}")
+    for f in ("config.yaml", "meta.json", "curriculum.csv", "eval.csv", "progress.csv",
+              "model.zip", "ckpt/latest"):
+        assert (out / f).exists(), f
+    assert list(out.glob("events.out.tfevents.*"))
+    meta = json.loads((out / "meta.json").read_text())
+    assert meta["status"] == "finished" and meta["final_metric"] == final
+    assert {"git_commit", "git_dirty", "versions", "host", "start_time", "end_time"} <= set(meta)
+    ev = pd.read_csv(out / "eval.csv")
+    assert list(ev.columns[:3]) == ["step", "metric", "episodes"]
+    assert ev.step.iloc[0] == 0 and ev.step.iloc[-1] == cfg.total_steps
+    cur = pd.read_csv(out / "curriculum.csv")
+    assert len(cur) > 0 and cur.complexity.between(0, 1).all()
+    assert set(cur.worker) <= set(range(cfg.workers))
+    for key in cfg.domain.mapping:
+        assert f"task.{key}" in cur.columns
+    if progression == "none":
+        assert (cur.complexity == 1.0).all()
+
+
+def test_friction_complexity_rises_when_the_task_is_easy(compose_cfg, tmp_path):
+    """Grid world from one step away: the agent often succeeds, so the progression moves."""
+    cfg, out, _ = _train(compose_cfg, tmp_path, "domain=gridworld", "progression=friction",
+                         "progression.formulation=monotonic", "domain.friction.min_interval=2")
+    cur = pd.read_csv(out / "curriculum.csv")
+    assert cur.groupby("worker").complexity.max().min() > 0.0
+
+
+def test_finished_run_is_skipped(compose_cfg, tmp_path, capsys):
+    cfg, out, final = _train(compose_cfg, tmp_path, "domain=gridworld")
+    mtime = (out / "curriculum.csv").stat().st_mtime_ns
+    assert run(cfg, out) == final
+    assert "skipped" in capsys.readouterr().out
+    assert (out / "curriculum.csv").stat().st_mtime_ns == mtime
+
+
+def test_same_seed_reproduces_logs(compose_cfg, tmp_path):
+    cfg = compose_cfg("budget=smoke", "domain=point_maze", "vec_env=dummy")
+    run(cfg, tmp_path / "a")
+    run(cfg, tmp_path / "b")
+    for f in ("curriculum.csv", "eval.csv"):
+        assert (tmp_path / "a" / f).read_text() == (tmp_path / "b" / f).read_text()
+    other = compose_cfg("budget=smoke", "domain=point_maze", "seed=1")
+    run(other, tmp_path / "c")
+    assert (tmp_path / "a/curriculum.csv").read_text() != (tmp_path / "c/curriculum.csv").read_text()
+
+
+def test_interrupted_run_resumes_without_gaps_or_duplicates(compose_cfg, tmp_path, monkeypatch):
+    cfg = compose_cfg("domain=gridworld", "total_steps=8192", "checkpoint_every=1024",
+                      "eval_every=2048", "budget=smoke")
+    out = tmp_path / "run"
+    calls = {"n": 0}
+    original = Run.after_rollout
+
+    def crash_after_three(self, model):
+        original(self, model)
+        calls["n"] += 1
+        if calls["n"] == 3:
+            # rows logged after the last checkpoint must be rolled back on resume
+            self.curriculum_log.append([{"step": -1, "worker": 0, "episode": 999}])
+            with open(self.curriculum_log.path, "a") as f:
+                f.write("5000,1,77,12")  # a half-written row
+            raise KeyboardInterrupt
+
+    monkeypatch.setattr(Run, "after_rollout", crash_after_three)
+    with pytest.raises(KeyboardInterrupt):
+        run(cfg, out)
+    assert json.loads((out / "meta.json").read_text())["status"] == "interrupted"
+    monkeypatch.setattr(Run, "after_rollout", original)
+    run(cfg, out)
+    meta = json.loads((out / "meta.json").read_text())
+    assert meta["status"] == "finished" and meta["attempts"] == 2
+    with open(out / "curriculum.csv") as f:
+        rows = list(csv.DictReader(f))
+    cur = pd.DataFrame(rows).astype({"step": int, "worker": int, "episode": int})
+    assert (cur.step > 0).all()
+    for _, g in cur.groupby("worker"):
+        assert list(g.episode) == list(range(1, len(g) + 1))  # no gap, no duplicate
+        assert g.step.is_monotonic_increasing
+    assert cur.step.max() > 3 * 1024  # it did continue past the crash
+    ev = pd.read_csv(out / "eval.csv")
+    assert ev.step.is_unique and ev.step.is_monotonic_increasing and ev.step.iloc[-1] == 8192
+
+
+@pytest.mark.parametrize("override, key", [
+    ("workers=0", "workers"),
+    ("total_steps=-5", "total_steps"),
+    ("progression.formulation=bogus", "progression.formulation"),
+    ("vec_env=threads", "vec_env"),
+    ("seed=-1", "seed"),
+    ("domain.target_performance=-1", "domain.target_performance"),
+])
+def test_bad_config_fails_with_one_clear_line(compose_cfg, override, key):
+    cfg = compose_cfg(override)
+    with pytest.raises(ConfigError, match=key) as e:
+        validate(cfg)
+    assert "\n" not in str(e.value) and "allowed" in str(e.value)
+
+
+def _cli(*args, cwd=REPO, timeout=300):
+    flags = [a for a in args if a.startswith("-")]
+    overrides = [a for a in args if not a.startswith("-")]
+    return subprocess.run([sys.executable, "train.py", *flags, "progress_bar=false", *overrides],
+                          cwd=cwd,
+                          capture_output=True, text=True, timeout=timeout)
+
+
+def test_cli_bad_value_exits_with_one_line(tmp_path):
+    r = _cli("workers=0", f"out_dir={tmp_path}/x")
+    assert r.returncode == 2
+    assert r.stderr.strip().splitlines()[-1].startswith("config error: workers=0")
+
+
+def test_cli_run_writes_hydra_folder(tmp_path):
+    r = _cli("budget=smoke", f"out_dir={tmp_path}/run")
+    assert r.returncode == 0, r.stderr
+    assert (tmp_path / "run/.hydra/config.yaml").exists()
+    assert "final return on the target task" in r.stdout
+
+
+@pytest.mark.parametrize("launcher", ["joblib", "submitit_local"])
+def test_two_job_sweep(tmp_path, launcher):
+    extra = ["hydra.launcher.n_jobs=2"] if launcher == "joblib" else ["hydra.launcher.timeout_min=10"]
+    r = _cli("-m", "budget=smoke", "seed=0,1", f"hydra/launcher={launcher}", *extra,
+             f"hydra.sweep.dir={tmp_path}/sweep", "vec_env=subproc" if launcher == "joblib" else "vec_env=dummy")
+    assert r.returncode == 0, r.stderr[-3000:]
+    for seed in (0, 1):
+        meta = tmp_path / f"sweep/gridworld/friction_sampling/seed={seed}/meta.json"
+        assert json.loads(meta.read_text())["status"] == "finished"
