@@ -25,8 +25,9 @@ test: $(STAMP)  ## the fast test suite
 test-full: $(STAMP)  ## every test, the slow ones included
 	$(PY) -m pytest -q -m "slow or not slow"
 
-bench: $(STAMP)  ## benchmarks that print figures (env throughput)
+bench: $(STAMP)  ## benchmarks that print figures (env throughput; PPO with vs without the wrapper)
 	$(PY) scripts/bench_envs.py
+	$(PY) scripts/bench_ppo.py
 
 figures: $(STAMP)  ## the paper's figures that need no runs (Figure 2)
 	$(PY) scripts/plot_progressions.py --out results/figures

@@ -16,6 +16,7 @@ eval_every: ${budget.eval_every}                 # env steps between evaluations
 eval_episodes: ${oc.select:budget.eval_episodes,${domain.eval.episodes}}
 checkpoint_every: null          # env steps between checkpoints (null: at every evaluation)
 progress_bar: true
+torch_threads: 1                # small MLPs: one thread per run is faster, and runs side by side scale
 method: ${method:${progression.label},${baseline.name},${noise.kind},${workers},${domain.workers}}
 out_dir: outputs/${domain.name}/${method}/seed=${seed}
 

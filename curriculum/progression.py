@@ -83,6 +83,27 @@ class Exponential(Progression):
         return min(max(c, 0.0), 1.0)
 
 
+class Schedule(Progression):
+    """Piecewise-constant complexity: ``complexities[k]`` from worker step ``starts[k]``
+    on (``starts[0]`` must be 0). Not in the paper: HTS-CR's curricula, a sequence of
+    source tasks followed by the target, are such schedules."""
+
+    def __init__(self, complexities, starts):
+        self.complexities = [finite("complexities", c) for c in complexities]
+        self.starts = [finite("starts", t) for t in starts]
+        if not self.complexities or len(self.complexities) != len(self.starts):
+            raise ValueError("complexities and starts must be non-empty and of equal length")
+        if self.starts[0] != 0 or any(b <= a for a, b in zip(self.starts, self.starts[1:])):
+            raise ValueError(f"starts must begin at 0 and increase, got {self.starts!r}")
+        if not all(0 <= c <= 1 for c in self.complexities):
+            raise ValueError(f"complexities must lie in [0, 1], got {self.complexities!r}")
+
+    def complexity(self, t: int) -> float:
+        self._check_t(t)
+        k = int(np.searchsorted(self.starts, t, side="right")) - 1
+        return self.complexities[k]
+
+
 FORMULATIONS = ("sampling", "monotonic", "speed")
 
 
@@ -173,8 +194,9 @@ class Friction(Progression):
 
 
 def make_progression(kind: str, **kwargs) -> Progression:
-    """Build a progression by name: ``none``, ``linear``, ``exponential``, ``friction``."""
+    """Build a progression by name: ``none``, ``linear``, ``exponential``, ``friction``,
+    ``schedule``."""
     kinds = {"none": Constant, "linear": Linear, "exponential": Exponential,
-             "friction": Friction}
+             "friction": Friction, "schedule": Schedule}
     one_of("progression", kind, kinds)
     return kinds[kind](**kwargs)

@@ -55,7 +55,8 @@ class CurriculumWrapper(gym.Wrapper):
             perf = float(self.performance(episode))
             self.progression.update(perf)
             self.episodes += 1
-            info["curriculum"] = {**self._applied, "performance": perf, "return": self._ret,
+            info["curriculum"] = {**self._applied, "performance": perf,
+                                  "success": episode.success, "return": self._ret,
                                   "length": self._len, "step": self.t,
                                   "episode": self.episodes}
         return obs, reward, terminated, truncated, info

@@ -19,7 +19,7 @@ from gymnasium import spaces
 from gymnasium_robotics.envs.maze.ant_maze_v5 import AntMazeEnv
 
 from envs._task import check_task
-from envs.maze import U_MAZE, Layout
+from envs.maze import U_MAZE, Layout, StartStates
 
 
 class _Core(AntMazeEnv):
@@ -47,7 +47,7 @@ class _Core(AntMazeEnv):
         return bool(np.linalg.norm(achieved_goal - desired_goal) <= self.success_radius)
 
 
-class AntMaze(gym.Env):
+class AntMaze(StartStates, gym.Env):
     metadata = {"render_modes": ["rgb_array"]}
 
     def __init__(self, layout=U_MAZE, max_steps: int = 2000, success_radius: float = 1.0,
@@ -106,6 +106,13 @@ class AntMaze(gym.Env):
     @property
     def position(self) -> np.ndarray:
         return self.core.ant_env.data.qpos[:2].copy()
+
+    def _set_xy(self, xy) -> None:
+        import mujoco
+        ant = self.core.ant_env
+        ant.data.qpos[:2] = xy
+        ant.data.qvel[:] = 0.0
+        mujoco.mj_forward(ant.model, ant.data)
 
     def sample_uniform_start(self, rng) -> np.ndarray:
         s, margin = self.layout.cell_size, 0.8

@@ -142,6 +142,25 @@ class GridWorldMaze(gym.Env):
         info = {"is_success": cell == "T"}
         return self._obs(), reward, terminated, truncated, info
 
+    # -- start states, for Reverse Curriculum Generation's random walks ---------------
+    start_key = "start_cell"
+
+    def agent_state(self) -> tuple:
+        return self.pos
+
+    def goal_state(self) -> tuple:
+        return self.treasure
+
+    def place(self, state) -> None:
+        """Put the agent in ``state`` (a cell), mid-episode."""
+        self.pos = tuple(int(v) for v in state)
+
+    def valid_start(self, state) -> bool:
+        return self.grid[tuple(state)] not in "#PT"
+
+    def state_distance(self, state) -> float:
+        return float(self.distance[tuple(state)])
+
     def render(self):
         g = self.grid.copy()
         g[self.pos] = "A"

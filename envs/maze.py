@@ -184,7 +184,38 @@ def agent_xml(kind: str, mass: float, damping: float, push_gear: float,
     return root.to_xml_string()
 
 
-class MujocoMaze(gym.Env):
+class StartStates:
+    """Start states of a maze agent (its x, y), for Reverse Curriculum Generation's
+    random walks. Needs ``layout``, ``goal``, ``success_radius``, ``position`` and
+    ``_set_xy``."""
+
+    start_key = "start_pos"
+
+    @property
+    def d_max(self) -> int:
+        return self.layout.d_max
+
+    def agent_state(self) -> tuple:
+        return tuple(float(v) for v in self.position)
+
+    def goal_state(self) -> tuple:
+        return tuple(float(v) for v in self.goal)
+
+    def place(self, state) -> None:
+        """Put the agent at ``state`` = (x, y), at rest, mid-episode."""
+        self._set_xy(np.asarray(state, float))
+
+    def valid_start(self, state) -> bool:
+        xy = np.asarray(state, float)
+        r, c = self.layout.xy_cell(xy)
+        inside = 0 <= r < self.layout.h and 0 <= c < self.layout.w and bool(self.layout.free[r, c])
+        return inside and np.linalg.norm(xy - self.goal) > self.success_radius
+
+    def state_distance(self, state) -> float:
+        return float(self.layout.distance[self.layout.xy_cell(np.asarray(state, float))])
+
+
+class MujocoMaze(StartStates, gym.Env):
     """Point or directional point in a maze; flat observation, sparse reward."""
 
     metadata = {"render_modes": ["rgb_array"]}
@@ -283,6 +314,11 @@ class MujocoMaze(gym.Env):
     @property
     def position(self) -> np.ndarray:
         return self.data.qpos[:2].copy()
+
+    def _set_xy(self, xy) -> None:
+        self.data.qpos[:2] = xy
+        self.data.qvel[:] = 0.0
+        mujoco.mj_forward(self.model, self.data)
 
     @property
     def heading(self) -> float:

@@ -12,13 +12,14 @@ from curriculum.mapping import Mapping
 from curriculum.noise import NOISE_KINDS, make_noise
 from curriculum.parallel import exponential_slopes, friction_intervals
 from curriculum.performance import PERFORMANCE
-from curriculum.progression import FORMULATIONS, Constant, Exponential, Friction, Linear
+from curriculum.progression import FORMULATIONS, make_progression
 
-PROGRESSIONS = ("none", "linear", "exponential", "friction")
+PROGRESSIONS = ("none", "linear", "exponential", "friction", "schedule")
 VEC_ENVS = ("dummy", "subproc")
 # Baselines and the domains they apply to (None: all). RCG needs start states that can
 # be set and reached by random actions: not predator-prey or HFO (an opponent moves).
-BASELINES = {"none": None}
+BASELINES = {"none": None, "hts_cr": None,
+             "rcg": ("gridworld", "point_maze", "directional_point_maze", "ant_maze")}
 
 
 class ConfigError(ValueError):
@@ -113,6 +114,9 @@ def worker_progressions(cfg: DictConfig) -> list[dict]:
     per_worker_steps = cfg.total_steps / n
     if p.name == "none":
         return [{"kind": "none"} for _ in range(n)]
+    if p.name == "schedule":  # steps in total env steps, shared evenly by the workers
+        starts = [0.0, *(float(t) / n for t in p.starts[1:])]
+        return [{"kind": "schedule", "complexities": list(p.complexities), "starts": starts}] * n
     if p.name == "linear":
         return [{"kind": "linear", "t_end": p.t_end_fraction * per_worker_steps}] * n
     if p.name == "exponential":
@@ -128,9 +132,7 @@ def worker_progressions(cfg: DictConfig) -> list[dict]:
 
 def build_progression(spec: dict):
     spec = dict(spec)
-    kind = spec.pop("kind")
-    return {"none": Constant, "linear": Linear, "exponential": Exponential,
-            "friction": Friction}[kind](**spec)
+    return make_progression(spec.pop("kind"), **spec)
 
 
 def noise_for(cfg: DictConfig):

@@ -41,16 +41,19 @@ def make_worker(domain: str, env_kwargs: dict, progression: dict, mapping: dict,
     return wrapped
 
 
-def build_venv(cfg: DictConfig):
-    from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv
+def worker_factories(cfg: DictConfig):
     d = cfg.domain
     env_kwargs = OmegaConf.to_container(d.env, resolve=True)
     mapping = OmegaConf.to_container(d.mapping, resolve=True)
     noise = noise_for(cfg)
     env_seeds = seeds(cfg.seed, cfg.workers)["env"]
-    fns = [functools.partial(make_worker, d.name, env_kwargs, spec, mapping, d.performance,
-                             noise, s)
-           for spec, s in zip(worker_progressions(cfg), env_seeds)]
+    return [functools.partial(make_worker, d.name, env_kwargs, spec, mapping, d.performance,
+                              noise, s)
+            for spec, s in zip(worker_progressions(cfg), env_seeds)]
+
+
+def build_venv(cfg: DictConfig, fns):
+    from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv
     if cfg.vec_env == "subproc":
         import multiprocessing
         # Inside a joblib (loky) job the default start method is 'loky', which
@@ -114,12 +117,16 @@ def _callback_class():
                            "length": rec["length"]}
                     row.update({f"task.{k}": v for k, v in rec["task"].items()})
                     self.rows.append(row)
+                    if self.run.plugin:
+                        self.run.plugin.on_episode(i, rec)
             self.run.bar.update(self.num_timesteps - self.run.bar.n)
             return True
 
         def _on_rollout_end(self) -> None:
             self.run.curriculum_log.append(self.rows)
             self.rows = []
+            if self.run.plugin:
+                self.run.plugin.after_rollout(self.model, self.run.venv)
             self.run.after_rollout(self.model)
 
     return RunMonitor
@@ -132,11 +139,17 @@ class Run:
         total, n_evals = int(cfg.total_steps), int(cfg.budget.get("evals", 20))
         self.eval_every = int(cfg.eval_every or max(1, total // n_evals))
         self.ckpt_every = int(cfg.checkpoint_every or self.eval_every)
-        self.next_eval = 0
+        self.next_eval = int(cfg.get("eval_from") or 0)
         self.next_ckpt = self.ckpt_every
         self.last_eval: dict | None = None
         self.evaluate = Evaluator(cfg)
+        self.plugin = None  # a baseline that sets the workers' tasks itself (RCG)
         task_keys = [f"task.{k}" for k in cfg.domain.mapping]
+        if cfg.baseline.name == "rcg":
+            from runner.rcg import RCGPlugin
+            s = seeds(cfg.seed, cfg.workers)
+            self.plugin = RCGPlugin(cfg, self.out, s["env"], s["progression"][0])
+            task_keys = self.plugin.task_fields
         self.curriculum_log = CsvLog(self.out / "curriculum.csv", CURRICULUM_FIELDS + task_keys)
         self.eval_log = CsvLog(self.out / "eval.csv", None)
         self.bar = None
@@ -159,6 +172,7 @@ class Run:
                  "workers": self.venv.env_method("state_dict"),
                  "rows": {"curriculum": self.curriculum_log.rows, "eval": self.eval_log.rows},
                  "next_eval": self.next_eval, "last_eval": self.last_eval,
+                 "plugin": self.plugin.state_dict() if self.plugin else None,
                  "torch_rng": torch.get_rng_state(), "numpy_rng": np.random.get_state()}
         with open(tmp / "state.pkl", "wb") as f:
             pickle.dump(state, f)
@@ -209,7 +223,9 @@ class Run:
 
         cfg = self.cfg
         total = int(cfg.total_steps)
-        self.venv = build_venv(cfg)
+        torch.set_num_threads(int(cfg.torch_threads))
+        self.venv = build_venv(cfg, self.plugin.factories() if self.plugin
+                               else worker_factories(cfg))
         resumed = self.load_checkpoint()
         if (self.out / "progress.csv").exists():  # SB3 rewrites it: keep the old segment
             k = len(list(self.out.glob("progress.*.csv")))
@@ -228,6 +244,9 @@ class Run:
             if self.eval_log.path.exists():
                 self.eval_log.open(keep_rows=state["rows"]["eval"])
             self.next_eval, self.last_eval = state["next_eval"], state["last_eval"]
+            if self.plugin:
+                self.plugin.load_state_dict(state["plugin"])
+                self.plugin.open_logs(keep_rows=state["plugin"]["log_rows"])
             self.next_ckpt = model.num_timesteps + self.ckpt_every
             torch.set_rng_state(state["torch_rng"])
             np.random.set_state(state["numpy_rng"])
@@ -235,12 +254,14 @@ class Run:
             set_random_seed(seeds(cfg.seed, cfg.workers)["torch"])
             model = PPO("MlpPolicy", self.venv, device="cpu", verbose=0, **ppo_kwargs(cfg))
             self.curriculum_log.open()
+            if self.plugin:
+                self.plugin.open_logs()
         model.set_logger(logger)
         self.bar = tqdm(total=total, initial=model.num_timesteps, unit="step",
                         desc=f"{cfg.domain.name}/{cfg.method}/seed={cfg.seed}",
                         disable=not cfg.progress_bar, mininterval=1.0, dynamic_ncols=True)
         try:
-            if model.num_timesteps == 0:
+            if model.num_timesteps == 0 and self.next_eval == 0:
                 self.run_eval(model)
             remaining = total - model.num_timesteps
             if remaining > 0:
@@ -256,16 +277,34 @@ class Run:
         return float(self.last_eval["metric"])
 
 
-def run(cfg: DictConfig, out_dir: Path) -> float:
-    """Train one run into ``out_dir``; returns the final evaluation metric."""
+def run(cfg: DictConfig, out_dir: Path, quiet: bool = False,
+        check_finished: bool = True) -> float:
+    """Train one run into ``out_dir``; returns the final evaluation metric.
+
+    A baseline that is more than one training run (HTS-CR) drives sub-runs through this
+    same function; ``check_finished=False`` is its final run inside its own folder."""
     validate(cfg)
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     meta_path = out / "meta.json"
     meta = read_json(meta_path) if meta_path.exists() else {}
+    if cfg.baseline.name == "hts_cr" and check_finished:
+        return _run_with_meta(cfg, out, meta, quiet, "hts_cr")
+    if check_finished and meta.get("status") == "finished":
+        if not quiet:
+            print(f"{out}: finished already (final {cfg.domain.eval.metric} "
+                  f"{meta.get('final_metric')}); skipped")
+        return float(meta["final_metric"])
+    if not check_finished:  # a driver's final run: train without touching its meta
+        return Run(cfg, out).train()
+    return _run_with_meta(cfg, out, meta, quiet, "ppo")
+
+
+def _run_with_meta(cfg: DictConfig, out: Path, meta: dict, quiet: bool, kind: str) -> float:
+    meta_path = out / "meta.json"
     if meta.get("status") == "finished":
-        print(f"{out}: finished already (final {cfg.domain.eval.metric} "
-              f"{meta.get('final_metric')}); skipped")
+        if not quiet:
+            print(f"{out}: finished already (final {meta.get('final_metric')}); skipped")
         return float(meta["final_metric"])
     OmegaConf.save(cfg, out / "config.yaml", resolve=True)
     meta.update(run_meta(REPO))
@@ -278,7 +317,11 @@ def run(cfg: DictConfig, out_dir: Path) -> float:
     write_json(meta_path, meta)
     t0 = time.perf_counter()
     try:
-        final = Run(cfg, out).train()
+        if kind == "hts_cr":
+            from runner.hts_cr import run_hts_cr
+            final = run_hts_cr(cfg, out)
+        else:
+            final = Run(cfg, out).train()
     except KeyboardInterrupt:
         meta.update(status="interrupted", end_time=now())
         write_json(meta_path, meta)
@@ -290,5 +333,6 @@ def run(cfg: DictConfig, out_dir: Path) -> float:
     meta.update(status="finished", end_time=now(), final_metric=final,
                 wall_seconds=round(meta.get("wall_seconds", 0) + time.perf_counter() - t0, 1))
     write_json(meta_path, meta)
-    print(f"{out}: final {cfg.domain.eval.metric} on the target task = {final:.4g}")
+    if not quiet or kind == "hts_cr":
+        print(f"{out}: final {cfg.domain.eval.metric} on the target task = {final:.4g}")
     return final

@@ -1,0 +1,150 @@
+"""Reverse Curriculum Generation in the runner: every worker starts its episodes from a
+uniform draw of the shared start list; every ``rollouts_per_iteration`` PPO rollouts the
+main process measures each start's success from those episodes, runs one RCG iteration
+(``baselines.rcg``) and hands the new list to every worker.
+
+Logged like a progression: each episode's row in ``curriculum.csv`` carries the start
+used (``task.start``) and, as the complexity, its path distance to the goal over the
+target start's; ``rcg.csv`` holds one row per iteration (good / too easy / too hard
+counts, replay size, fallback)."""
+
+from __future__ import annotations
+
+import functools
+
+import numpy as np
+from omegaconf import DictConfig, OmegaConf
+
+import envs
+from baselines.rcg import ReverseCurriculum
+from curriculum.progression import Constant
+from curriculum.wrapper import CurriculumWrapper
+from runner.io import CsvLog
+
+APPLIES_TO = ("gridworld", "point_maze", "directional_point_maze", "ant_maze")
+
+
+class StartListWrapper(CurriculumWrapper):
+    """A worker whose task is a start state drawn uniformly from a shared list."""
+
+    def __init__(self, env, performance, starts, seed):
+        super().__init__(env, Constant(1.0), mapping=None, performance=performance)
+        self.starts = list(starts)
+        self.rng = np.random.default_rng(seed)
+
+    def set_starts(self, starts) -> None:
+        self.starts = list(starts)
+
+    def reset(self, *, seed=None, options=None):
+        base = self.env.unwrapped
+        start = self.starts[int(self.rng.integers(len(self.starts)))]
+        base.set_task({base.start_key: start})
+        obs, info = self.env.reset(seed=seed, options=options)
+        c = min(1.0, base.state_distance(start) / base.d_max)
+        self._ret, self._len = 0.0, 0
+        self._applied = {"complexity": c, "mapped_complexity": c, "task": {"start": start}}
+        info["curriculum"] = dict(self._applied)
+        return obs, info
+
+    def state_dict(self) -> dict:
+        return {**super().state_dict(), "starts": self.starts,
+                "rng": self.rng.bit_generator.state}
+
+    def load_state_dict(self, state: dict) -> None:
+        super().load_state_dict(state)
+        self.starts = list(state["starts"])
+        self.rng.bit_generator.state = state["rng"]
+
+
+def make_rcg_worker(domain: str, env_kwargs: dict, performance: str, starts, seed: int):
+    from stable_baselines3.common.monitor import Monitor
+    env = StartListWrapper(Monitor(envs.make(domain, **env_kwargs)), performance, starts, seed)
+    env.reset(seed=seed)
+    return env
+
+
+class Walker:
+    """Random walks of uniformly random actions in a private env of the main process."""
+
+    def __init__(self, domain: str, env_kwargs: dict):
+        self.env = envs.make(domain, **env_kwargs)
+        self.space = self.env.action_space
+
+    def _action(self, rng):
+        if hasattr(self.space, "n"):
+            return int(rng.integers(self.space.n))
+        return rng.uniform(self.space.low, self.space.high).astype(self.space.dtype)
+
+    def __call__(self, seed_state, length: int, rng) -> list:
+        env = self.env
+        env.reset(seed=int(rng.integers(2**31)))
+        env.place(seed_state)
+        out = []
+        for _ in range(length):
+            _, _, terminated, _, info = env.step(self._action(rng))
+            if terminated and not info.get("is_success"):
+                break  # a failure ends the walk (the grid world's pits)
+            state = env.agent_state()
+            if env.valid_start(state):
+                out.append(state)
+        return out
+
+
+def _round_key(state, tol: float) -> tuple:
+    return tuple(np.round(np.asarray(state, float) / tol).astype(int).tolist())
+
+
+class RCGPlugin:
+    """What the runner asks of a baseline that sets the workers' tasks itself."""
+
+    task_fields = ["task.start"]
+
+    def __init__(self, cfg: DictConfig, out, worker_seeds, algo_seed: int):
+        b = cfg.baseline
+        d = cfg.domain
+        self.env_kwargs = OmegaConf.to_container(d.env, resolve=True)
+        self.domain, self.performance = d.name, d.performance
+        self.walker = Walker(d.name, self.env_kwargs)
+        cell = getattr(getattr(self.walker.env, "layout", None), "cell_size", None)
+        tol = float(b.dedup_tol) * (cell or 1.0)
+        self.algo = ReverseCurriculum(
+            self.walker.env.goal_state(), self.walker, n_states=int(b.n_states),
+            n_new=int(b.n_new), n_old=int(b.n_old), walk_length=int(b.walk_length),
+            replay=b.replay, low=float(b.low), high=float(b.high),
+            min_rollouts=int(b.min_rollouts), n_replay_seeds=int(b.n_replay_seeds),
+            key=functools.partial(_round_key, tol=tol), seed=algo_seed)
+        self.every = int(b.rollouts_per_iteration)
+        self.worker_seeds = worker_seeds
+        self.rollouts = 0
+        self.results: dict = {}
+        self.log = CsvLog(out / "rcg.csv", ["step", "iteration", "measured", "good", "too_easy",
+                                            "too_hard", "replay", "fallback", "walk_length",
+                                            "starts"])
+
+    def factories(self):
+        return [functools.partial(make_rcg_worker, self.domain, self.env_kwargs,
+                                  self.performance, self.algo.starts, s)
+                for s in self.worker_seeds]
+
+    def open_logs(self, keep_rows=None):
+        self.log.open(keep_rows)
+
+    def on_episode(self, worker: int, rec: dict) -> None:
+        self.results.setdefault(tuple(rec["task"]["start"]), []).append(float(rec["success"]))
+
+    def after_rollout(self, model, venv) -> None:
+        self.rollouts += 1
+        if self.rollouts % self.every:
+            return
+        stats = self.algo.iterate(self.results)
+        self.results = {}
+        venv.env_method("set_starts", self.algo.starts)
+        self.log.append([{"step": model.num_timesteps, **stats}])
+
+    def state_dict(self) -> dict:
+        return {"algo": self.algo.state_dict(), "rollouts": self.rollouts,
+                "results": self.results, "log_rows": self.log.rows}
+
+    def load_state_dict(self, state: dict) -> None:
+        self.algo.load_state_dict(dict(state["algo"]))
+        self.rollouts, self.results = state["rollouts"], state["results"]

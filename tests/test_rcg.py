@@ -1,0 +1,120 @@
+import numpy as np
+import pandas as pd
+import pytest
+
+from baselines.rcg import (PlainReplay, ProgressReplay, ReverseCurriculum, sample_nearby,
+                           select_good, success_rates)
+from envs.gridworld import GridWorldMaze
+from runner import ConfigError
+from runner.config import validate
+from runner.rcg import Walker
+from runner.run import run
+
+
+def test_sample_nearby_on_gridworld_returns_reachable_non_terminal_states():
+    walker = Walker("gridworld", {})
+    env = walker.env
+    rng = np.random.default_rng(0)
+    states = sample_nearby([env.goal_state()], walker, n_states=2000, n_new=200,
+                           walk_length=50, rng=rng)
+    assert len(states) == 200
+    reachable = env.distance >= 0
+    for s in states:
+        assert env.valid_start(s) and reachable[s]
+        assert env.grid[s] not in "PT#"
+    # walks spread out from the treasure: more than just its neighbours
+    assert max(env.state_distance(s) for s in states) >= 3
+
+
+def test_walk_stops_at_a_pit():
+    walker = Walker("gridworld", {})
+    # from (0,1) the pit (0,2) is one step right: walks that fall in end there
+    rng = np.random.default_rng(1)
+    for _ in range(50):
+        path = walker((0, 1), 50, rng)
+        assert all(walker.env.grid[s] != "P" for s in path)
+
+
+def test_filter_keeps_exactly_the_intermediate_starts():
+    results = {(0,): [1, 1, 1], (1,): [0, 0], (2,): [1, 0], (3,): [1, 0, 0, 0, 0, 0, 0, 0, 0, 0],
+               (4,): [1], (5,): [1, 1, 1, 1, 1, 1, 1, 1, 1, 0]}
+    rates = success_rates(results, min_rollouts=2)
+    assert (4,) not in rates  # one episode is not enough
+    good, easy, hard = select_good(rates, 0.1, 0.9)
+    # R = 0.1 and R = 0.9 are the open interval's ends: not good
+    assert sorted(good) == [(2,)]
+    assert sorted(easy) == [(0,), (5,)] and sorted(hard) == [(1,), (3,)]
+
+
+def test_progress_buffer_ranks_by_learning_progress():
+    buf = ProgressReplay()
+    buf.add([], {(0,): 0.2, (1,): 0.5, (2,): 0.99, (3,): 0.01})
+    assert set(buf.items) == {(0,), (1,)}  # outside [0.02, 0.98] is not kept
+    assert buf.score[(1,)] == pytest.approx([0.5, 0.3 * 0.5])
+    assert buf.ranked() == [(1,), (0,)]
+    # (0,) improves a lot, (1,) regresses: Q <- 0.3 (R_new - R_old) + 0.7 Q
+    buf.add([], {(0,): 0.9, (1,): 0.3})
+    assert buf.score[(0,)][1] == pytest.approx(0.3 * 0.7 + 0.7 * 0.06)
+    assert buf.score[(1,)][1] == pytest.approx(0.3 * -0.2 + 0.7 * 0.15)
+    assert buf.ranked() == [(0,), (1,)]
+    draws = buf.sample(3000, np.random.default_rng(0))
+    assert draws.count((0,)) == pytest.approx(2000, rel=0.1)  # p ∝ 1/rank: 2/3
+    buf.add([], {(0,): 1.0})
+    assert (0,) not in buf.items
+
+
+def test_plain_buffer_skips_near_duplicates():
+    buf = PlainReplay(key=lambda s: tuple(np.round(np.asarray(s) / 0.1).astype(int)))
+    buf.add([(1.0, 1.0), (1.01, 1.0), (2.0, 2.0)])
+    assert len(buf) == 2
+
+
+def test_fallbacks_when_no_start_is_good():
+    walker = Walker("gridworld", {})
+    rcg = ReverseCurriculum(walker.env.goal_state(), walker, n_states=500, n_new=50,
+                            n_old=10, replay="plain", seed=0)
+    starts = rcg.starts
+    stats = rcg.iterate({s: [1, 1] for s in starts})  # all too easy
+    assert stats["fallback"] == "longer_walk" and rcg.walk_length == 100
+    rcg.replay.add([(0, 1)])
+    stats = rcg.iterate({s: [0, 0] for s in rcg.starts})  # all too hard, replay has some
+    assert stats["fallback"] == "replay" and set(rcg.seeds) == {(0, 1)}
+    stats = rcg.iterate({(0, 1): [1, 0], (1, 0): [1, 1]})
+    assert stats["fallback"] == "good" and rcg.seeds == [(0, 1)] and rcg.walk_length == 50
+
+
+@pytest.mark.parametrize("domain", ["predator_prey"])
+def test_rcg_refuses_domains_with_an_opponent(compose_cfg, domain):
+    with pytest.raises(ConfigError, match="does not apply"):
+        validate(compose_cfg(f"domain={domain}", "baseline=rcg"))
+
+
+@pytest.mark.parametrize("domain", ["gridworld", "point_maze"])
+def test_rcg_smoke_run(compose_cfg, tmp_path, domain):
+    cfg = compose_cfg(f"domain={domain}", "baseline=rcg", "budget=smoke",
+                      "baseline.rollouts_per_iteration=1", "baseline.n_states=500")
+    run(cfg, tmp_path / "r")
+    it = pd.read_csv(tmp_path / "r/rcg.csv")
+    assert len(it) >= 1 and {"good", "too_easy", "too_hard", "replay"} <= set(it.columns)
+    cur = pd.read_csv(tmp_path / "r/curriculum.csv")
+    assert "task.start" in cur.columns and cur.complexity.between(0, 1).all()
+    assert cfg.out_dir.endswith("/rcg/seed=0")
+
+
+@pytest.mark.parametrize("domain", ["gridworld", "point_maze"])
+def test_hts_cr_smoke_run(compose_cfg, tmp_path, domain):
+    cfg = compose_cfg(f"domain={domain}", "baseline=hts_cr", "budget=smoke",
+                      "baseline.runs_per_evaluation=1", "baseline.budget_multiplier=3")
+    final = run(cfg, tmp_path / "h")
+    log = pd.read_csv(tmp_path / "h/hts_cr_search.csv")
+    assert len(log) >= 1 and log.env_steps.is_monotonic_increasing
+    assert log.env_steps.iloc[-1] <= 3 * cfg.total_steps
+    assert (log.best_so_far == log.score.cummax()).all()
+    ev = pd.read_csv(tmp_path / "h/eval.csv")
+    best = log.loc[log.score.idxmax(), "curriculum"]
+    n_sources = len(best.split("-"))
+    source_steps = int(0.05 * cfg.total_steps)
+    assert ev.step.iloc[0] >= n_sources * source_steps  # first point after the sources
+    assert ev.metric.iloc[-1] == final
+    # resume: a relaunch of the finished search is skipped
+    assert run(cfg, tmp_path / "h") == final
