@@ -3,7 +3,8 @@ PY      := .venv/bin/python
 STAMP   := .venv/.installed
 export MUJOCO_GL ?= disable
 
-.PHONY: help install run test test-full bench figures clean
+.PHONY: help install run test test-full bench tables figures clean
+RUNS    ?= outputs
 
 help:  ## list the targets
 	@grep -E '^[a-z-]+:.*##' $(MAKEFILE_LIST) | awk -F':.*## ' '{printf "  make %-10s %s\n", $$1, $$2}'
@@ -29,8 +30,11 @@ bench: $(STAMP)  ## benchmarks that print figures (env throughput; PPO with vs w
 	$(PY) scripts/bench_envs.py
 	$(PY) scripts/bench_ppo.py
 
-figures: $(STAMP)  ## the paper's figures that need no runs (Figure 2)
-	$(PY) scripts/plot_progressions.py --out results/figures
+tables: $(STAMP)  ## results/runs.csv and the paper's tables from the runs under $(RUNS)
+	$(PY) -m analysis.tables --runs $(RUNS) --out results
+
+figures: $(STAMP)  ## learning curves from the runs under $(RUNS), and Figures 2 and 5
+	$(PY) -m analysis.figures --runs $(RUNS) --out results/figures
 
 clean:  ## remove the virtual environment and caches
 	rm -rf .venv .pytest_cache .hypothesis

@@ -7,16 +7,24 @@ from pathlib import Path
 
 import hydra
 from hydra.core.hydra_config import HydraConfig
+from hydra.types import RunMode
 from omegaconf import DictConfig
 
-from runner import ConfigError
+from runner import ConfigError, NotApplicable
 from runner.run import run
 
 
 @hydra.main(version_base="1.3", config_path="conf", config_name="config")
 def main(cfg: DictConfig) -> float:
+    hc = HydraConfig.get()
     try:
-        return run(cfg, out_dir=Path(HydraConfig.get().runtime.output_dir))
+        return run(cfg, out_dir=Path(hc.runtime.output_dir))
+    except NotApplicable as e:
+        if hc.mode == RunMode.MULTIRUN:  # a sweep over the paper's matrix: skip the cell
+            print(f"skipped: {e}", file=sys.stderr)
+            return float("nan")
+        print(e, file=sys.stderr)
+        sys.exit(2)
     except ConfigError as e:
         print(e, file=sys.stderr)
         sys.exit(2)

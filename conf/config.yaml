@@ -6,6 +6,7 @@ defaults:
   - noise: none
   - budget: quick
   - algo: ppo
+  - algorithm: custom           # or a named method of the tables (conf/algorithm/)
   - _self_
 
 seed: 0

@@ -168,7 +168,8 @@ class GridWorldMaze(gym.Env):
 
 
 def evaluate(policy, episodes: int = 1, seed: int = 0, task=None, **env_kwargs) -> dict:
-    """Return and success from the designated start (the paper's grid-world metric)."""
+    """Success and return from the designated start; the paper's tables report the
+    probability of solving the maze, so ``metric`` is the success rate."""
     env = GridWorldMaze(**env_kwargs)
     env.set_task({"start_cell": env.target_start})
     returns, successes = [], []
@@ -181,5 +182,5 @@ def evaluate(policy, episodes: int = 1, seed: int = 0, task=None, **env_kwargs) 
             done = term or trunc
         returns.append(total)
         successes.append(float(info["is_success"]))
-    return {"metric": float(np.mean(returns)), "return": float(np.mean(returns)),
+    return {"metric": float(np.mean(successes)), "return": float(np.mean(returns)),
             "success": float(np.mean(successes)), "episodes": episodes}

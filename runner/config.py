@@ -26,6 +26,11 @@ class ConfigError(ValueError):
     """A bad configuration value, reported as one line naming the key."""
 
 
+class NotApplicable(ConfigError):
+    """A method that does not apply to the domain (RCG with an opponent): a sweep over
+    the paper's matrix skips the job, a single run stops."""
+
+
 def method_name(label: str, baseline: str, noise: str, workers, default_workers) -> str:
     """The run's method folder: the baseline's name, or the progression's label with
     ``_noise-<kind>`` and ``_w<workers>`` (when not the domain's default) appended."""
@@ -89,7 +94,7 @@ def validate(cfg: DictConfig) -> None:
     if b not in BASELINES:
         _fail("baseline", b, sorted(BASELINES))
     if BASELINES[b] is not None and cfg.domain.name not in BASELINES[b]:
-        raise ConfigError(
+        raise NotApplicable(
             f"config error: baseline={b} does not apply to domain={cfg.domain.name}: "
             f"it needs start states that random actions can reach; it applies to "
             f"{', '.join(BASELINES[b])}")

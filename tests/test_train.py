@@ -158,7 +158,7 @@ def test_cli_run_writes_hydra_folder(tmp_path):
     r = _cli("budget=smoke", f"out_dir={tmp_path}/run")
     assert r.returncode == 0, r.stderr
     assert (tmp_path / "run/.hydra/config.yaml").exists()
-    assert "final return on the target task" in r.stdout
+    assert "final success on the target task" in r.stdout
 
 
 @pytest.mark.parametrize("launcher", ["joblib", "submitit_local"])

@@ -8,7 +8,7 @@ initial_performance: 0.0      # an agent that does nothing: -50, clipped to 0
 target_performance: 151.0     # smallest return of a successful episode (200 - 49)
 eval:
   episodes: 1                 # deterministic env and policy: one episode from S
-  metric: return
+  metric: success             # the paper tables the probability of solving the maze
 workers: 4                    # the paper's grid world used 4 workers
 friction:
   min_interval: 20            # episodes; chosen (the paper gives none)

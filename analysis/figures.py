@@ -1,0 +1,102 @@
+"""The paper's figures: learning curves per table (one panel per domain, mean and 95%
+band per method over seeds, HTS-CR's final performance dashed; Figure 4 and Appendix
+B), Figure 2 (progressions) and Figure 5 (the three noise kinds) from synthetic inputs.
+
+    python -m analysis.figures [--runs outputs] [--out results/figures]
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from analysis.collect import collect  # noqa: E402
+from analysis.stats import curves, mean_ci  # noqa: E402
+from analysis.tables import DOMAIN_LABELS, TABLES, scale  # noqa: E402
+from curriculum.noise import make_noise  # noqa: E402
+
+
+def _save(fig, out: Path, stem: str) -> list[Path]:
+    paths = [out / f"{stem}.{ext}" for ext in ("png", "pdf")]
+    for p in paths:
+        fig.savefig(p, dpi=120)
+    plt.close(fig)
+    return paths
+
+
+def learning_curves(df, name: str, spec: dict, out: Path) -> list[Path]:
+    methods = dict(spec["rows"])
+    domains = [d for d in spec["domains"] if not df[(df.domain == d) & df.method.isin(methods)].empty]
+    if not domains:
+        domains = spec["domains"][:1]
+    fig, axes = plt.subplots(1, len(domains), figsize=(4.2 * len(domains), 3.4),
+                             squeeze=False, constrained_layout=True)
+    for ax, domain in zip(axes[0], domains):
+        k = scale(domain)
+        for i, (method, label) in enumerate(spec["rows"]):
+            sub = df[(df.domain == domain) & (df.method == method)]
+            if sub.empty:
+                continue
+            table = curves(sub) * k
+            color = f"C{i}"
+            if method == "hts_cr":  # the paper draws HTS-CR's final performance dashed
+                final = table.iloc[-1].mean()
+                ax.axhline(final, ls="--", color=color, label=f"{label} (final)")
+                continue
+            stats = np.array([mean_ci(row.to_numpy()) for _, row in table.iterrows()])
+            mean, hw = stats[:, 0], np.nan_to_num(stats[:, 1])
+            ax.plot(table.index, mean, color=color, label=f"{label} ({table.shape[1]})")
+            ax.fill_between(table.index, mean - hw, mean + hw, color=color, alpha=0.2, lw=0)
+        ax.set(title=DOMAIN_LABELS[domain], xlabel="env steps",
+               ylabel="success (%)" if k == 100 else "survival (steps)")
+        if ax.get_legend_handles_labels()[0]:
+            ax.legend(fontsize=7)
+        else:
+            ax.text(0.5, 0.5, "no runs yet", ha="center", va="center", transform=ax.transAxes)
+    fig.suptitle(spec["title"], fontsize=10)
+    return _save(fig, out, f"curves_{name}")
+
+
+def figure5_noise(out: Path, seeds=(0, 1, 2)) -> list[Path]:
+    x = np.linspace(0, 1, 501)
+    fig, axes = plt.subplots(1, 3, figsize=(11, 3.4), constrained_layout=True)
+    for ax, (kind, title) in zip(axes, [("local", "Short (local) noise"),
+                                        ("global", "Long (global) noise"),
+                                        ("random", "Random noise")]):
+        ax.plot(x, x, "k--", lw=1, label="no noise")
+        for s in seeds:
+            ax.plot(x, make_noise(kind, s)(x), lw=1.2, label=f"seed {s}")
+        ax.set(title=title, xlabel="complexity c", ylabel="N(c)", xlim=(0, 1), ylim=(0, 1))
+        ax.legend(fontsize=7)
+    return _save(fig, out, "figure5_noise")
+
+
+def main(argv=None) -> list[Path]:
+    ap = argparse.ArgumentParser(description="Draw the paper's figures.")
+    ap.add_argument("--runs", type=Path, default=Path("outputs"))
+    ap.add_argument("--out", type=Path, default=Path("results/figures"))
+    args = ap.parse_args(argv)
+    args.out.mkdir(parents=True, exist_ok=True)
+    df, skipped = collect(args.runs)
+    for s in skipped:
+        print(f"skipped {s.run}: {s.reason}", file=sys.stderr)
+    written = []
+    for name, spec in TABLES.items():
+        written += learning_curves(df, name, spec, args.out)
+    written += figure5_noise(args.out)
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "scripts"))
+    from plot_progressions import main as figure2
+    written += figure2(["--out", str(args.out)])
+    print(f"{len(written)} figure files in {args.out}")
+    return written
+
+
+if __name__ == "__main__":
+    main()

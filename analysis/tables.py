@@ -1,0 +1,222 @@
+"""The paper's four tables from the run folders, with the published values beside them.
+
+    python -m analysis.tables [--runs outputs] [--out results]
+
+Writes ``results/runs.csv`` (every evaluation of every finished run, tidy) and, per
+table, ``results/tables/<name>.md`` (ours, the paper's, the difference, and the runs
+skipped) and ``<name>.tex``. A cell is the best performance (the highest point of the
+across-seed mean curve) as mean ± 95% CI half-width over seeds, with the seed count;
+bold marks every entry within the best entry's interval (per column, or per method pair
+in the multiprocessing table). ``n/a``: the method does not apply; ``—``: no run yet.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+from pathlib import Path
+
+import pandas as pd
+
+from analysis.collect import collect
+from analysis.paper_values import DOMAINS, paper_value
+from analysis.stats import best_performance, bold, steps_to_fraction_of_best
+
+DOMAIN_LABELS = {"gridworld": "GW Maze", "point_maze": "Point Maze",
+                 "directional_point_maze": "Dir. P. M.", "ant_maze": "Ant Maze",
+                 "hfo": "2v2 HFO", "predator_prey": "Pred. Prey"}
+PERCENT = {"gridworld", "point_maze", "directional_point_maze", "ant_maze", "hfo"}
+NOT_APPLICABLE = {("rcg", "predator_prey"), ("rcg", "hfo")}
+
+TABLES = {
+    "sota": {
+        "title": "Comparison with the state of the art (paper Table 5), plus target only",
+        "rows": [("friction_sampling", "Friction-based"), ("exponential", "Exponential"),
+                 ("hts_cr", "HTS-CR"), ("rcg", "Reverse curriculum"), ("target", "Target only")],
+        "domains": DOMAINS, "groups": None},
+    "formulations": {
+        "title": "Friction formulations (paper Table 2)",
+        "rows": [("friction_speed", "Speed"), ("friction_sampling", "Sampling"),
+                 ("friction_monotonic", "Monotonic")],
+        "domains": DOMAINS, "groups": None},
+    "multiprocessing": {
+        "title": "Multiprocessing (paper Table 3): bold within each method's pair",
+        "rows": [("friction_sampling", "Friction multi"), ("friction_sampling_w1", "Friction single"),
+                 ("exponential", "Exponential multi"), ("exponential_w1", "Exponential single")],
+        "domains": [d for d in DOMAINS if d != "hfo"],
+        "groups": [("friction_sampling", "friction_sampling_w1"), ("exponential", "exponential_w1")]},
+    "noise": {
+        "title": "Noise on the mapping (paper Table 4)",
+        "rows": [("friction_sampling", "Standard"), ("friction_sampling_noise-local", "Short (local) noise"),
+                 ("friction_sampling_noise-global", "Long (global) noise"),
+                 ("friction_sampling_noise-random", "Random noise")],
+        "domains": DOMAINS, "groups": None},
+}
+
+
+def scale(domain: str) -> float:
+    return 100.0 if domain in PERCENT else 1.0
+
+
+def cells(df: pd.DataFrame, spec: dict) -> dict:
+    """``{(method, domain): (mean, half-width, n) | "n/a" | None}`` in display units."""
+    out = {}
+    for method, _ in spec["rows"]:
+        for domain in spec["domains"]:
+            if (method, domain) in NOT_APPLICABLE:
+                out[method, domain] = "n/a"
+                continue
+            sub = df[(df.method == method) & (df.domain == domain)]
+            if sub.empty:
+                out[method, domain] = None
+                continue
+            m, hw, n, _ = best_performance(sub)
+            out[method, domain] = (m * scale(domain), hw * scale(domain), n)
+    return out
+
+
+def bold_keys(values: dict, spec: dict) -> set:
+    chosen = set()
+    for domain in spec["domains"]:
+        groups = spec["groups"] or [tuple(m for m, _ in spec["rows"])]
+        for group in groups:
+            col = {m: values[m, domain][:2] for m in group
+                   if isinstance(values.get((m, domain)), tuple)}
+            chosen |= {(m, domain) for m in bold(col)}
+    return chosen
+
+
+def _fmt(v, n=None) -> str:
+    if isinstance(v, tuple):
+        m, hw = v[0], v[1]
+        s = f"{m:.1f}" if math.isnan(hw) else f"{m:.1f} ± {hw:.1f}"
+        return s
+    return "n/a" if v == "n/a" else "—"
+
+
+def markdown(values: dict, spec: dict, bolded: set, with_n: bool = True) -> str:
+    head = "| Method | " + " | ".join(DOMAIN_LABELS[d] for d in spec["domains"]) + " |"
+    lines = [head, "|" + "---|" * (len(spec["domains"]) + 1)]
+    for method, label in spec["rows"]:
+        row = []
+        for d in spec["domains"]:
+            v = values.get((method, d))
+            s = _fmt(v)
+            if (method, d) in bolded:
+                s = f"**{s}**"
+            if with_n and isinstance(v, tuple) and len(v) > 2:
+                s += f" ({v[2]})"
+            row.append(s)
+        lines.append(f"| {label} | " + " | ".join(row) + " |")
+    return "\n".join(lines)
+
+
+def latex(values: dict, spec: dict, bolded: set) -> str:
+    cols = "c" * (len(spec["domains"]) + 1)
+    out = [r"\begin{tabular}[t]{" + cols + "}", r"\hline",
+           "Method & " + " & ".join(DOMAIN_LABELS[d] for d in spec["domains"]) + r"\\",
+           r"\hline"]
+    for method, label in spec["rows"]:
+        row = []
+        for d in spec["domains"]:
+            v = values.get((method, d))
+            s = _fmt(v).replace("±", r"$\pm$").replace("—", "--")
+            if (method, d) in bolded:
+                s = r"\textbf{" + s + "}"
+            row.append(s)
+        out.append(f"{label} & " + " & ".join(row) + r"\\")
+    out += [r"\hline", r"\end{tabular}"]
+    return "\n".join(out) + "\n"
+
+
+def paper_cells(name: str, spec: dict) -> dict:
+    vals = {}
+    for method, _ in spec["rows"]:
+        for d in spec["domains"]:
+            p = paper_value(name, method, d)
+            vals[method, d] = "n/a" if (method, d) in NOT_APPLICABLE else (p if p else None)
+    return vals
+
+
+def difference(ours: dict, paper: dict) -> dict:
+    out = {}
+    for k, v in ours.items():
+        p = paper.get(k)
+        if isinstance(v, tuple) and isinstance(p, tuple):
+            out[k] = (v[0] - p[0], math.nan)
+        else:
+            out[k] = "n/a" if v == "n/a" else None
+    return out
+
+
+def efficiency_table(df: pd.DataFrame, spec: dict) -> str:
+    """Beyond the paper: env steps to first reach 80% of each method's own best mean."""
+    head = "| Method | " + " | ".join(DOMAIN_LABELS[d] for d in spec["domains"]) + " |"
+    lines = [head, "|" + "---|" * (len(spec["domains"]) + 1)]
+    for method, label in spec["rows"]:
+        row = []
+        for d in spec["domains"]:
+            sub = df[(df.method == method) & (df.domain == d)]
+            if (method, d) in NOT_APPLICABLE:
+                row.append("n/a")
+            elif sub.empty:
+                row.append("—")
+            else:
+                m, hw, n, total = steps_to_fraction_of_best(sub)
+                s = "—" if n == 0 else (f"{m:,.0f}" if math.isnan(hw) else f"{m:,.0f} ± {hw:,.0f}")
+                row.append(f"{s} ({n}/{total})")
+        lines.append(f"| {label} | " + " | ".join(row) + " |")
+    return "\n".join(lines)
+
+
+def write_tables(df: pd.DataFrame, skipped, out: Path, command: str) -> list[Path]:
+    tables = out / "tables"
+    tables.mkdir(parents=True, exist_ok=True)
+    written = []
+    skipped_md = "\n".join(f"- `{s.run}`: {s.reason}" for s in skipped) or "none"
+    for name, spec in TABLES.items():
+        ours = cells(df, spec)
+        b = bold_keys(ours, spec)
+        paper = paper_cells(name, spec)
+        text = [f"# {spec['title']}", "",
+                f"Generated by `{command}` from {df.run.nunique()} finished runs. "
+                "Best performance (the highest point of the across-seed mean curve) as "
+                "mean ± 95% CI half-width (Student t), seeds in brackets; grid world, mazes "
+                "and HFO in percent, predator-prey in steps survived. Bold: within the best "
+                "entry's interval.", "", "## This reproduction", "", markdown(ours, spec, b),
+                "", "## The paper", "", markdown(paper, spec, bold_keys(paper, spec), False),
+                "", "## Difference (ours − paper, means)", "",
+                markdown(difference(ours, paper), spec, set(), False), ""]
+        if name == "sota":
+            text += ["## Sample efficiency (beyond the paper)", "",
+                     "Env steps for each seed to first reach 80% of the method's own best "
+                     "mean performance: mean ± 95% CI, (seeds that reached it / seeds).", "",
+                     efficiency_table(df, spec), ""]
+        text += ["## Runs skipped", "", skipped_md, ""]
+        md, tex = tables / f"{name}.md", tables / f"{name}.tex"
+        md.write_text("\n".join(text))
+        tex.write_text(latex(ours, spec, b))
+        written += [md, tex]
+    return written
+
+
+def main(argv=None) -> list[Path]:
+    ap = argparse.ArgumentParser(description="Rebuild the paper's tables from run folders.")
+    ap.add_argument("--runs", type=Path, default=Path("outputs"))
+    ap.add_argument("--out", type=Path, default=Path("results"))
+    args = ap.parse_args(argv)
+    df, skipped = collect(args.runs)
+    for s in skipped:
+        print(f"skipped {s.run}: {s.reason}", file=sys.stderr)
+    args.out.mkdir(parents=True, exist_ok=True)
+    df.to_csv(args.out / "runs.csv", index=False)
+    command = "make tables" + (f" RUNS={args.runs}" if args.runs != Path("outputs") else "")
+    written = write_tables(df, skipped, args.out, command)
+    print(f"{df.run.nunique()} runs, {len(skipped)} skipped -> {args.out / 'runs.csv'}, "
+          f"{len(written)} table files in {args.out / 'tables'}")
+    return written
+
+
+if __name__ == "__main__":
+    main()

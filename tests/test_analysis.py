@@ -1,0 +1,118 @@
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+from omegaconf import OmegaConf
+from scipy import stats
+
+from analysis import figures, tables
+from analysis.collect import collect
+from analysis.stats import best_performance, bold, mean_ci, steps_to_fraction_of_best
+
+GOLDEN = Path(__file__).parent / "golden"
+
+
+def fake_run(root: Path, domain, method, seed, curve, *, progression="friction",
+             formulation="sampling", baseline="none", workers=8, noise="none", status="finished"):
+    d = root / domain / method / f"seed={seed}"
+    d.mkdir(parents=True)
+    cfg = {"domain": {"name": domain}, "method": method, "baseline": {"name": baseline},
+           "progression": {"name": progression, "formulation": formulation},
+           "workers": workers, "noise": {"kind": noise}, "seed": seed}
+    OmegaConf.save(OmegaConf.create(cfg), d / "config.yaml")
+    (d / "meta.json").write_text(json.dumps({"status": status}))
+    lines = ["step,metric,episodes"] + [f"{1000 * i},{v},10" for i, v in enumerate(curve)]
+    (d / "eval.csv").write_text("\n".join(lines) + "\n")
+    return d
+
+
+def synthetic(root: Path):
+    rng = np.random.default_rng(0)
+    for seed in range(4):
+        base = np.linspace(0, 1, 6)
+        fake_run(root, "point_maze", "friction_sampling", seed,
+                 np.clip(base * 0.95 + rng.normal(0, 0.02, 6), 0, 1).round(3))
+        fake_run(root, "point_maze", "exponential", seed,
+                 np.clip(base * 0.8 + rng.normal(0, 0.05, 6), 0, 1).round(3), progression="exponential")
+        fake_run(root, "point_maze", "target", seed, [0.0] * 6, progression="none")
+        fake_run(root, "predator_prey", "friction_sampling", seed,
+                 (100 + 30 * base + rng.normal(0, 5, 6)).round(1))
+    for seed in range(2):
+        fake_run(root, "point_maze", "hts_cr", seed, [0.5, 0.7], progression="schedule",
+                 baseline="hts_cr")
+
+
+def test_mean_ci_equals_scipy():
+    x = np.array([0.91, 0.95, 0.88, 0.97, 0.93])
+    m, hw, n = mean_ci(x)
+    lo, hi = stats.t.interval(0.95, len(x) - 1, loc=x.mean(), scale=stats.sem(x))
+    assert m == pytest.approx(x.mean()) and n == 5
+    assert hw == pytest.approx((hi - lo) / 2)
+    assert math.isnan(mean_ci([3.0])[1]) and mean_ci([2.0, 2.0])[1] == 0.0
+
+
+def test_best_performance_is_the_peak_of_the_mean_curve():
+    import pandas as pd
+    df = pd.DataFrame({"seed": [0, 0, 0, 1, 1, 1], "step": [0, 1, 2] * 2,
+                       "metric": [0.0, 0.9, 0.5, 0.0, 0.5, 0.8]})
+    m, hw, n, step = best_performance(df)  # means: 0, 0.7, 0.65
+    assert step == 1 and m == pytest.approx(0.7) and n == 2
+    # steps to 80% of the best mean (0.56): seed 0 at step 1, seed 1 at step 2
+    sm, _, reached, total = steps_to_fraction_of_best(df)
+    assert sm == pytest.approx(1.5) and reached == total == 2
+
+
+def test_bolding_rule():
+    assert bold({"a": (90, 5), "b": (86, 1), "c": (84.9, 10)}) == {"a", "b"}
+    assert bold({"a": (90, float("nan")), "b": (89.9, 0.1)}) == {"a"}
+    assert bold({"a": (50, 0), "b": (50, 3)}) == {"a", "b"}
+    assert bold({}) == set()
+
+
+def test_golden_sota_table(tmp_path):
+    synthetic(tmp_path)
+    df, skipped = collect(tmp_path)
+    assert skipped == [] and df.run.nunique() == 18
+    tables.write_tables(df, skipped, tmp_path / "out", "make tables")
+    got = (tmp_path / "out/tables/sota.md").read_text()
+    # tests/golden/sota.md was written by this code once and checked by hand
+    assert got == (GOLDEN / "sota.md").read_text()
+    tex = (tmp_path / "out/tables/sota.tex").read_text()
+    assert r"\textbf{" in tex and r"$\pm$" in tex and "n/a" in tex
+
+
+def test_bad_run_folders_are_reported_by_name_and_skipped(tmp_path):
+    synthetic(tmp_path)
+    half = fake_run(tmp_path, "point_maze", "rcg", 0, [0.1, 0.2], baseline="rcg")
+    with open(half / "eval.csv", "a") as f:
+        f.write("2000,0.")  # a half-written row
+    gone = fake_run(tmp_path, "point_maze", "rcg", 1, [0.1, 0.3], baseline="rcg")
+    (gone / "eval.csv").unlink()
+    broken = fake_run(tmp_path, "point_maze", "rcg", 2, [0.1], baseline="rcg")
+    (broken / "meta.json").write_text('{"status": "fini')
+    running = fake_run(tmp_path, "point_maze", "rcg", 3, [0.1], baseline="rcg", status="running")
+    df, skipped = collect(tmp_path)
+    reasons = {Path(s.run).name: s.reason for s in skipped}
+    assert "half-written" in reasons["seed=0"] and "missing" in reasons["seed=1"]
+    assert "not valid JSON" in reasons["seed=2"] and "not finished" in reasons["seed=3"]
+    assert "rcg" not in set(df.method)
+    tables.write_tables(df, skipped, tmp_path / "out", "make tables")
+    md = (tmp_path / "out/tables/sota.md").read_text()
+    assert str(half) in md and str(running) in md
+
+
+def test_tables_and_figures_cli_write_every_file(tmp_path):
+    synthetic(tmp_path / "runs")
+    written = tables.main(["--runs", str(tmp_path / "runs"), "--out", str(tmp_path / "res")])
+    names = {p.name for p in written}
+    for t in tables.TABLES:
+        assert {f"{t}.md", f"{t}.tex"} <= names
+    assert (tmp_path / "res/runs.csv").exists()
+    figs = figures.main(["--runs", str(tmp_path / "runs"), "--out", str(tmp_path / "res/fig")])
+    names = {p.name for p in figs}
+    for t in tables.TABLES:
+        assert f"curves_{t}.png" in names
+    assert {"figure5_noise.png", "figure2_progressions.png"} <= names
+    assert all(p.stat().st_size > 1000 for p in figs)
