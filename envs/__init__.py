@@ -20,6 +20,7 @@ DOMAINS = {
     "point_maze": ("envs.maze", "MujocoMaze", {"agent": "point"}),
     "directional_point_maze": ("envs.maze", "MujocoMaze", {"agent": "directional"}),
     "ant_maze": ("envs.ant_maze", "AntMaze", {}),
+    "hfo": ("envs.hfo", "make", {}),  # backend=builtin (default) | real
 }
 CONF_DIR = Path(__file__).resolve().parents[1] / "conf" / "domain"
 
@@ -61,6 +62,8 @@ def domain_mapping(name: str):
 def _register() -> None:
     import gymnasium as gym
     for name, (module, cls, fixed) in DOMAINS.items():
+        if name == "hfo":
+            cls = "HFO"  # the builtin backend
         env_id = "curriculum/" + "".join(p.title() for p in name.split("_")) + "-v0"
         if env_id not in gym.registry:
             gym.register(env_id, entry_point=f"{module}:{cls}", kwargs=dict(fixed))

@@ -21,6 +21,7 @@ PLAN = {
     "point_maze": (30_000, 20_000),
     "directional_point_maze": (30_000, 20_000),
     "ant_maze": (5_000, 2_000),
+    "hfo": (30_000, 20_000),
 }
 
 

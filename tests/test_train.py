@@ -11,7 +11,7 @@ from runner.config import validate, worker_progressions
 from runner.run import Run, run
 from tests.conftest import REPO
 
-DOMAINS = ["gridworld", "predator_prey", "point_maze", "directional_point_maze", "ant_maze"]
+DOMAINS = ["gridworld", "predator_prey", "point_maze", "directional_point_maze", "ant_maze", "hfo"]
 PROGRESSIONS = ["none", "linear", "exponential", "friction"]
 
 

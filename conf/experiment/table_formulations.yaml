@@ -6,6 +6,6 @@ defaults:
 hydra:
   sweeper:
     params:
-      domain: gridworld,point_maze,directional_point_maze,ant_maze,predator_prey
+      domain: gridworld,point_maze,directional_point_maze,ant_maze,predator_prey,hfo
       progression.formulation: speed,sampling,monotonic
       seed: range(0,5)

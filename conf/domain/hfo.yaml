@@ -1,0 +1,24 @@
+# Half Field Offense 2v2 (SPEC §2). backend: builtin (HFO's rules re-implemented in
+# Python, hand-written defenders; absolute goal rates differ from the paper's) or real
+# (LARG/HFO through hfo_py, for those who have it built): domain.env.backend=real
+name: hfo
+env:
+  backend: builtin
+mapping:
+  ball_x: {easy: [0.6, 0.8], hard: [0.0, 0.2]}      # share of the half's length; hard = HFO's default
+  ball_y: {easy: [-0.2, 0.2], hard: [-0.8, 0.8]}    # share of the half-width: middle -> sidelines
+  offense_on_ball: {easy: 1, hard: 0, at: 0.2}      # the attacker starts on the ball while c <= 0.2
+performance: success          # 1 for a goal, else 0
+initial_performance: 0.0
+target_performance: 0.5
+eval:
+  episodes: 100
+  metric: goal
+workers: 1                    # the paper ran HFO without multiprocessing
+friction:
+  min_interval: 20
+budgets:
+  smoke: 1024
+  quick: 300000
+  paper: 3000000
+ppo: {}
