@@ -7,6 +7,7 @@ parameter switches at a threshold.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping as _AbcMapping
 
 import numpy as np
@@ -45,15 +46,13 @@ class Interpolate:
         flat = list(np.ravel(easy)) + list(np.ravel(hard))
         self.integer = all(_is_int(x) for x in flat)
         self.easy, self.hard = easy, hard
-        self._e, self._h = e, h
+        self._pairs = list(zip(e.tolist(), h.tolist()))  # plain floats: fast per reset
 
     def __call__(self, c: float):
         c = _check_c(c)
-        v = (1.0 - c) * self._e + c * self._h  # exact at both ends
+        out = [(1.0 - c) * e + c * h for e, h in self._pairs]  # exact at both ends
         if self.integer:
-            out = [int(x) for x in np.floor(v + 0.5)]
-        else:
-            out = [float(x) for x in v]
+            out = [int(math.floor(v + 0.5)) for v in out]
         return tuple(out) if self._seq else out[0]
 
     def __repr__(self):

@@ -68,6 +68,7 @@ class GridWorldMaze(gym.Env):
         self.d_max = int(self.distance[self.target_start])
         safe = np.isin(self.grid, list(".S")) & ~self.near_fire & (self.distance >= 0)
         self.safe_cells = [tuple(map(int, rc)) for rc in np.argwhere(safe)]
+        self._safe_dist = np.array([self.distance[rc] for rc in self.safe_cells])
         self.observation_space = spaces.Box(0.0, 1.0, (self.h * self.w,), np.float32)
         self.action_space = spaces.Discrete(4)
         self._task = {"start_distance": float(self.d_max)}
@@ -102,8 +103,7 @@ class GridWorldMaze(gym.Env):
         if "start_cell" in self._task:
             return tuple(int(v) for v in self._task["start_cell"])
         d = float(self._task.get("start_distance", self.d_max))
-        dists = np.array([self.distance[rc] for rc in self.safe_cells])
-        gap = np.abs(dists - np.floor(d + 0.5))
+        gap = np.abs(self._safe_dist - np.floor(d + 0.5))
         choices = np.flatnonzero(gap == gap.min())
         return self.safe_cells[int(self.np_random.choice(choices))]
 

@@ -1,6 +1,8 @@
 """PPO training throughput with and without the curriculum wrapper, in one process,
 alternating the two so machine noise hits both alike; prints the median steps/s of each
-and their ratio (target: the wrapper costs at most 3%).
+and their ratio (target: the wrapper costs at most 3%). Both train on the target task
+(the wrapper holds the constant progression), so the episodes are the same and only the
+wrapper's own work differs.
 
     python scripts/bench_ppo.py [--steps 20480] [--repeats 3]
 """
@@ -33,9 +35,7 @@ def bare(domain: str, seed: int):
 
 def wrapped(domain: str, seed: int):
     d = envs.domain_config(domain)
-    spec = {"kind": "friction", "interval": 10, "target_performance": float(d.target_performance),
-            "initial_performance": float(d.initial_performance), "seed": seed}
-    return make_worker(domain, {}, spec, OmegaConf.to_container(d.mapping),
+    return make_worker(domain, {}, {"kind": "none"}, OmegaConf.to_container(d.mapping),
                        d.performance, None, seed)
 
 
