@@ -44,3 +44,46 @@ def run_episode(env, policy, seed: int = 0) -> tuple[bool, int]:
         steps += 1
         done = term or trunc
     return bool(info.get("is_success")), steps
+
+
+class AntGait:
+    """A hand-made trot for the ant: diagonal leg pairs alternate; each hip swings with an
+    amplitude blended from two body-frame gaits (along x, along y) toward the next cell
+    on the corridor, the ankle lifts during the swing half, and a PD loop turns the wanted
+    joint angles into torques. It walks at about 0.5 m/s; it is a reachability check,
+    not a good controller."""
+
+    ACT = {"hip1": 2, "ank1": 3, "hip2": 4, "ank2": 5, "hip3": 6, "ank3": 7, "hip4": 0, "ank4": 1}
+    QPOS = {"hip1": 7, "ank1": 8, "hip2": 9, "ank2": 10, "hip3": 11, "ank3": 12, "hip4": 13,
+            "ank4": 14}
+    PUSH_X = {1: 1, 2: 1, 3: -1, 4: -1}
+    PUSH_Y = {1: -1, 2: 1, 3: 1, 4: -1}
+    PHASE = {1: 0.0, 3: 0.0, 2: np.pi, 4: np.pi}
+    ANKLE = {1: 0.87, 2: -0.87, 3: -0.87, 4: 0.87}
+
+    def __init__(self, env, omega: float = 0.35, amplitude: float = 0.5, lift: float = 0.3,
+                 kp: float = 4.0, kd: float = 0.2):
+        self.env = env.unwrapped
+        self.follow = CorridorFollower(env)
+        self.omega, self.amplitude, self.lift, self.kp, self.kd = omega, amplitude, lift, kp, kd
+        self.t = 0
+
+    def __call__(self, obs=None) -> np.ndarray:
+        data = self.env.core.ant_env.data
+        w, x, y, z = data.qpos[3:7]
+        yaw = np.arctan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
+        d = self.follow.direction()
+        c, s = np.cos(-yaw), np.sin(-yaw)
+        ux, uy = c * d[0] - s * d[1], s * d[0] + c * d[1]  # the wanted direction, body frame
+        scale = max(abs(ux) + abs(uy), 1e-9)
+        ux, uy = ux / scale, uy / scale
+        a = np.zeros(8)
+        for i in (1, 2, 3, 4):
+            ph = self.omega * self.t + self.PHASE[i]
+            hip = self.amplitude * (self.PUSH_X[i] * ux + self.PUSH_Y[i] * uy) * np.sin(ph)
+            ank = self.ANKLE[i] - np.sign(self.ANKLE[i]) * self.lift * max(0.0, -np.cos(ph))
+            for name, want in ((f"hip{i}", hip), (f"ank{i}", ank)):
+                q, qd = data.qpos[self.QPOS[name]], data.qvel[self.QPOS[name] - 1]
+                a[self.ACT[name]] = np.clip(self.kp * (want - q) - self.kd * qd, -1, 1)
+        self.t += 1
+        return a

@@ -131,3 +131,18 @@ def test_ant_starts_upright_at_mapped_distance_and_ends_at_goal():
     env.core.ant_env.data.qpos[0] = env.goal[0] + 0.5  # nudge it into the goal area
     _, r, term, _, info = env.step(np.zeros(8))
     assert term and r == 1.0 and info["is_success"]
+
+
+def test_ant_gait_reaches_goal_from_target_start_in_half_the_cap():
+    from envs.scripted import AntGait
+    env = envs.make("ant_maze")
+    env.set_task(envs.domain_mapping("ant_maze")(1.0))
+    success, steps = run_episode(env, AntGait(env), seed=0)
+    assert success and steps <= env.max_steps // 2, (success, steps)
+
+
+def test_ant_random_actions_do_not_solve_the_target():
+    env = envs.make("ant_maze")
+    env.set_task({"start_distance": 6.0})
+    rng = np.random.default_rng(0)
+    assert not any(run_episode(env, lambda o: rng.uniform(-1, 1, 8), s)[0] for s in range(2))
