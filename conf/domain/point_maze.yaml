@@ -14,6 +14,6 @@ friction:
   min_interval: 10
 budgets:                      # total env steps per run, by budget (conf/budget/)
   smoke: 4096
-  quick: 1000000
+  quick: 500000               # calibrated: friction (seed 0) stops rising near 460k
   paper: 5000000
 ppo: {}                       # overrides of conf/algo/ppo.yaml for this domain

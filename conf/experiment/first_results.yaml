@@ -1,0 +1,11 @@
+# @package _global_
+# The first real results (the comparison table on grid world and point maze):
+#   python train.py -m +experiment=first_results budget=quick hydra/launcher=joblib hydra.launcher.n_jobs=2
+#   make tables && make figures
+# Methods in this order so the cheap ones finish first; HTS-CR costs 10 runs' steps.
+hydra:
+  sweeper:
+    params:
+      domain: gridworld,point_maze
+      algorithm: target,friction,exponential,rcg,hts_cr
+      seed: range(0,5)
