@@ -18,7 +18,6 @@ import numpy as np
 from gymnasium import spaces
 from gymnasium_robotics.envs.maze.ant_maze_v5 import AntMazeEnv
 
-from envs._task import check_task
 from envs.maze import U_MAZE, Layout, StartStates
 
 
@@ -49,6 +48,7 @@ class _Core(AntMazeEnv):
 
 class AntMaze(StartStates, gym.Env):
     metadata = {"render_modes": ["rgb_array"]}
+    start_margin = 0.8
 
     def __init__(self, layout=U_MAZE, max_steps: int = 2000, success_radius: float = 1.0,
                  render_mode=None, **kwargs):
@@ -65,18 +65,6 @@ class AntMaze(StartStates, gym.Env):
         self.render_mode = render_mode
         self._task: dict = {"start_distance": float(self.layout.d_max)}
         self.steps = 0
-
-    def set_task(self, params: dict) -> None:
-        lay = self.layout
-
-        def free(p):
-            r, c = lay.xy_cell(np.asarray(p, float))
-            return len(p) == 2 and 0 <= r < lay.h and 0 <= c < lay.w and bool(lay.free[r, c])
-
-        self._task = check_task(params, {
-            "start_distance": (lambda d: 1 <= float(d) <= lay.d_max, f"a number in [1, {lay.d_max}]"),
-            "start_pos": (free, "(x, y) inside a free cell"),
-        })
 
     def start_xy(self) -> np.ndarray:
         if "start_pos" in self._task:
@@ -113,15 +101,6 @@ class AntMaze(StartStates, gym.Env):
         ant.data.qpos[:2] = xy
         ant.data.qvel[:] = 0.0
         mujoco.mj_forward(ant.model, ant.data)
-
-    def sample_uniform_start(self, rng) -> np.ndarray:
-        s, margin = self.layout.cell_size, 0.8
-        while True:
-            cells = self.layout.start_cells
-            cell = cells[int(rng.integers(len(cells)))]
-            xy = self.layout.cell_xy(cell) + rng.uniform(-1, 1, 2) * (s / 2 - margin)
-            if np.linalg.norm(xy - self.goal) > self.success_radius:
-                return xy
 
     def render(self):
         return self.core.render()

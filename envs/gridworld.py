@@ -24,7 +24,7 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
-from envs._task import check_task
+from envs._task import check_task, rollout
 
 DEFAULT_LAYOUT = (
     "T.P.....",
@@ -172,15 +172,8 @@ def evaluate(policy, episodes: int = 1, seed: int = 0, task=None, **env_kwargs) 
     probability of solving the maze, so ``metric`` is the success rate."""
     env = GridWorldMaze(**env_kwargs)
     env.set_task({"start_cell": env.target_start})
-    returns, successes = [], []
-    for k in range(episodes):
-        obs, _ = env.reset(seed=seed + k)
-        total, done = 0.0, False
-        while not done:
-            obs, r, term, trunc, info = env.step(policy(obs))
-            total += r
-            done = term or trunc
-        returns.append(total)
-        successes.append(float(info["is_success"]))
+    runs = [rollout(env, policy, seed + k) for k in range(episodes)]
+    returns = [r["return"] for r in runs]
+    successes = [float(r["success"]) for r in runs]
     return {"metric": float(np.mean(successes)), "return": float(np.mean(returns)),
             "success": float(np.mean(successes)), "episodes": episodes}

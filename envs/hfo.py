@@ -40,7 +40,7 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
-from envs._task import check_task
+from envs._task import check_task, rollout
 
 LENGTH, HALF_WIDTH, GOAL_HALF = 52.5, 34.0, 7.01
 MAX_DIST = math.hypot(LENGTH, 2 * HALF_WIDTH)
@@ -357,13 +357,7 @@ def evaluate(policy, episodes: int = 100, seed: int = 0, task=None, **env_kwargs
     env = make(**env_kwargs)
     if task:
         env.set_task(task)
-    goals = []
-    for k in range(episodes):
-        obs, _ = env.reset(seed=seed + k)
-        done = False
-        while not done:
-            obs, _, done, _, info = env.step(policy(obs))
-        goals.append(float(info["is_success"]))
+    goals = [float(rollout(env, policy, seed + k)["success"]) for k in range(episodes)]
     return {"metric": float(np.mean(goals)), "goal": float(np.mean(goals)), "episodes": episodes}
 
 

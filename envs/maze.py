@@ -34,7 +34,7 @@ import mujoco
 import numpy as np
 from gymnasium import spaces
 
-from envs._task import check_task
+from envs._task import check_task, rollout
 
 # Flipped from SPEC §2's drawings (see the module docstring).
 G_MAZE = (
@@ -106,6 +106,11 @@ class Layout:
         """Centre of cell (row, col), as gymnasium-robotics' Maze places it."""
         s = self.cell_size
         return np.array([(rc[1] + 0.5) * s - self.w * s / 2, self.h * s / 2 - (rc[0] + 0.5) * s])
+
+    def is_free(self, xy) -> bool:
+        """Whether (x, y) lies inside a free cell of the maze."""
+        r, c = self.xy_cell(xy)
+        return 0 <= r < self.h and 0 <= c < self.w and bool(self.free[r, c])
 
     def xy_cell(self, xy):
         s = self.cell_size
@@ -185,11 +190,31 @@ def agent_xml(kind: str, mass: float, damping: float, push_gear: float,
 
 
 class StartStates:
-    """Start states of a maze agent (its x, y), for Reverse Curriculum Generation's
-    random walks. Needs ``layout``, ``goal``, ``success_radius``, ``position`` and
-    ``_set_xy``."""
+    """Task parameters and start states of a maze agent (its x, y): ``set_task``, the
+    uniform starts of the evaluation, and what Reverse Curriculum Generation's random
+    walks need. Needs ``layout``, ``goal``, ``success_radius``, ``position``, ``_set_xy``
+    and ``start_margin`` (the clearance from the walls of an evaluation start, m)."""
 
     start_key = "start_pos"
+
+    def set_task(self, params: dict) -> None:
+        lay = self.layout
+        self._task = check_task(params, {
+            "start_distance": (lambda d: 1 <= float(d) <= lay.d_max, f"a number in [1, {lay.d_max}]"),
+            "start_pos": (lambda p: len(p) == 2 and lay.is_free(np.asarray(p, float)),
+                          "(x, y) inside a free cell"),
+        })
+
+    def sample_uniform_start(self, rng) -> np.ndarray:
+        """A start drawn uniformly over the free space, for evaluation: a free cell other
+        than the goal's at random, then a point in it clear of the walls."""
+        half = self.layout.cell_size / 2 - self.start_margin
+        cells = self.layout.start_cells
+        while True:
+            cell = cells[int(rng.integers(len(cells)))]
+            xy = self.layout.cell_xy(cell) + rng.uniform(-1, 1, 2) * half
+            if np.linalg.norm(xy - self.goal) > self.success_radius:
+                return xy
 
     @property
     def d_max(self) -> int:
@@ -207,9 +232,7 @@ class StartStates:
 
     def valid_start(self, state) -> bool:
         xy = np.asarray(state, float)
-        r, c = self.layout.xy_cell(xy)
-        inside = 0 <= r < self.layout.h and 0 <= c < self.layout.w and bool(self.layout.free[r, c])
-        return inside and np.linalg.norm(xy - self.goal) > self.success_radius
+        return self.layout.is_free(xy) and np.linalg.norm(xy - self.goal) > self.success_radius
 
     def state_distance(self, state) -> float:
         return float(self.layout.distance[self.layout.xy_cell(np.asarray(state, float))])
@@ -219,6 +242,7 @@ class MujocoMaze(StartStates, gym.Env):
     """Point or directional point in a maze; flat observation, sparse reward."""
 
     metadata = {"render_modes": ["rgb_array"]}
+    start_margin = 0.15
 
     def __init__(self, agent: str = "point", layout=G_MAZE, cell_size: float = 1.0,
                  frame_skip: int = 5, max_steps: int = 300, mass: float = 1.0,
@@ -244,19 +268,7 @@ class MujocoMaze(StartStates, gym.Env):
         self._task: dict = {"start_distance": float(self.layout.d_max)}
         self.steps = 0
 
-    # -- task -------------------------------------------------------------------------
-    def set_task(self, params: dict) -> None:
-        lay = self.layout
-        self._task = check_task(params, {
-            "start_distance": (lambda d: 1 <= float(d) <= lay.d_max, f"a number in [1, {lay.d_max}]"),
-            "start_pos": (lambda p: len(p) == 2 and self.is_free(np.asarray(p, float)),
-                          "(x, y) inside a free cell"),
-        })
-
-    def is_free(self, xy) -> bool:
-        r, c = self.layout.xy_cell(xy)
-        return 0 <= r < self.layout.h and 0 <= c < self.layout.w and bool(self.layout.free[r, c])
-
+    # -- task: set_task and the uniform starts come from StartStates -----------------
     def _draw_start(self) -> np.ndarray:
         if "start_pos" in self._task:
             return np.asarray(self._task["start_pos"], float)
@@ -264,17 +276,6 @@ class MujocoMaze(StartStates, gym.Env):
         xy = self.layout.point_at_distance(d)
         noise = self.np_random.uniform(-1, 1, 2) * self.start_noise * self.layout.cell_size
         return xy + noise
-
-    def sample_uniform_start(self, rng) -> np.ndarray:
-        """A start drawn uniformly over the free space, for evaluation: a free cell other
-        than the goal's at random, then a point in it clear of the walls."""
-        s, margin = self.layout.cell_size, 0.15
-        while True:
-            cells = self.layout.start_cells
-            cell = cells[int(rng.integers(len(cells)))]
-            xy = self.layout.cell_xy(cell) + rng.uniform(-1, 1, 2) * (s / 2 - margin)
-            if np.linalg.norm(xy - self.goal) > self.success_radius:
-                return xy
 
     # -- dynamics ---------------------------------------------------------------------
     def _obs(self) -> np.ndarray:
@@ -337,12 +338,7 @@ def evaluate_maze(env, policy, episodes: int = 30, seed: int = 0) -> dict:
     successes = []
     for k in range(episodes):
         env.unwrapped.set_task({"start_pos": tuple(env.unwrapped.sample_uniform_start(rng))})
-        obs, _ = env.reset(seed=seed + k)
-        done, info = False, {}
-        while not done:
-            obs, _, term, trunc, info = env.step(policy(obs))
-            done = term or trunc
-        successes.append(float(info.get("is_success", False)))
+        successes.append(float(rollout(env, policy, seed + k)["success"]))
     return {"metric": float(np.mean(successes)), "success": float(np.mean(successes)),
             "episodes": episodes}
 

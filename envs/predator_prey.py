@@ -19,7 +19,7 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
-from envs._task import check_task
+from envs._task import check_task, rollout
 
 MOVES = np.array([(-1, 0), (1, 0), (0, -1), (0, 1)])
 
@@ -112,13 +112,6 @@ def evaluate(policy, episodes: int = 10, seed: int = 0, task=None, **env_kwargs)
     env = PredatorPrey(**env_kwargs)
     if task:
         env.set_task(task)
-    lengths = []
-    for k in range(episodes):
-        obs, _ = env.reset(seed=seed + k)
-        done = False
-        while not done:
-            obs, _, term, trunc, _ = env.step(policy(obs))
-            done = term or trunc
-        lengths.append(env.steps)
+    lengths = [rollout(env, policy, seed + k)["length"] for k in range(episodes)]
     return {"metric": float(np.mean(lengths)), "survival": float(np.mean(lengths)),
             "episodes": episodes}

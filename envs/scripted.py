@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from envs._task import rollout
+
 
 class CorridorFollower:
     """Steers toward the next cell centre on the path from the current cell to the goal.
@@ -37,13 +39,9 @@ class CorridorFollower:
 
 
 def run_episode(env, policy, seed: int = 0) -> tuple[bool, int]:
-    obs, _ = env.reset(seed=seed)
-    done, info, steps = False, {}, 0
-    while not done:
-        obs, _, term, trunc, info = env.step(policy(obs))
-        steps += 1
-        done = term or trunc
-    return bool(info.get("is_success")), steps
+    """``(success, steps)`` of one episode."""
+    r = rollout(env, policy, seed)
+    return r["success"], r["length"]
 
 
 class AntGait:

@@ -11,20 +11,15 @@ import argparse
 import numpy as np
 
 import envs
+from envs._task import rollout
 from envs.hfo import GO_TO_BALL, HFO, SHOOT
 
 
 def goal_rate(policy, c: float, episodes: int) -> float:
     env = HFO()
     env.set_task(envs.domain_mapping("hfo")(c))
-    goals = 0
-    for k in range(episodes):
-        env.reset(seed=k)
-        done = False
-        while not done:
-            _, _, done, _, info = env.step(policy(env))
-        goals += info["is_success"]
-    return goals / episodes
+    return sum(rollout(env, lambda obs: policy(env), k)["success"]
+               for k in range(episodes)) / episodes
 
 
 def main(argv=None):

@@ -5,6 +5,7 @@ import pytest
 from gymnasium.utils.env_checker import check_env
 
 import envs
+from envs._task import rollout
 from envs import hfo
 from envs.hfo import (BALL, GO_TO_BALL, HFO, KICKABLE, MOVE, PLAYER, SHOOT, Body)
 from envs.hfo_real import server_args
@@ -184,14 +185,8 @@ def test_easy_end_is_easier_than_hard_end():
     for c in (0.0, 1.0):
         env = HFO()
         env.set_task(envs.domain_mapping("hfo")(c))
-        goals = 0
-        for k in range(100):
-            env.reset(seed=k)
-            done = False
-            while not done:
-                _, _, done, _, info = env.step(scripted(env))
-            goals += info["is_success"]
-        rates[c] = goals / 100
+        rates[c] = sum(rollout(env, lambda obs: scripted(env), k)["success"]
+                       for k in range(100)) / 100
     assert rates[0.0] > rates[1.0] + 0.3
 
 
