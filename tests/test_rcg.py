@@ -118,3 +118,53 @@ def test_hts_cr_smoke_run(compose_cfg, tmp_path, domain):
     assert ev.metric.iloc[-1] == final
     # resume: a relaunch of the finished search is skipped
     assert run(cfg, tmp_path / "h") == final
+
+
+def test_killed_hts_cr_search_continues_from_the_last_scored_curriculum(compose_cfg, tmp_path,
+                                                                        monkeypatch):
+    import runner.run as rr
+    cfg = compose_cfg("domain=gridworld", "baseline=hts_cr", "budget=smoke",
+                      "baseline.runs_per_evaluation=1", "baseline.budget_multiplier=4")
+    full = run(cfg, tmp_path / "full")
+    original, calls = rr.Run.train, {"n": 0}
+
+    def crash_on_third_score(self):
+        calls["n"] += 1
+        if calls["n"] == 3:
+            raise KeyboardInterrupt
+        return original(self)
+
+    monkeypatch.setattr(rr.Run, "train", crash_on_third_score)
+    with pytest.raises(KeyboardInterrupt):
+        run(cfg, tmp_path / "killed")
+    monkeypatch.setattr(rr.Run, "train", original)
+    calls["n"] = 0
+    assert run(cfg, tmp_path / "killed") == full
+    a = pd.read_csv(tmp_path / "full/hts_cr_search.csv")
+    b = pd.read_csv(tmp_path / "killed/hts_cr_search.csv")
+    pd.testing.assert_frame_equal(a, b)  # same curricula, scores and steps, no duplicates
+
+
+def test_interrupted_rcg_run_resumes(compose_cfg, tmp_path, monkeypatch):
+    import runner.run as rr
+    cfg = compose_cfg("domain=gridworld", "baseline=rcg", "budget=smoke", "total_steps=6144",
+                      "checkpoint_every=1024", "baseline.rollouts_per_iteration=2",
+                      "baseline.n_states=300")
+    original, calls = rr.Run.after_rollout, {"n": 0}
+
+    def crash(self, model):
+        original(self, model)
+        calls["n"] += 1
+        if calls["n"] == 4:
+            raise KeyboardInterrupt
+
+    monkeypatch.setattr(rr.Run, "after_rollout", crash)
+    with pytest.raises(KeyboardInterrupt):
+        run(cfg, tmp_path / "r")
+    monkeypatch.setattr(rr.Run, "after_rollout", original)
+    run(cfg, tmp_path / "r")
+    it = pd.read_csv(tmp_path / "r/rcg.csv")
+    assert list(it.iteration) == list(range(1, len(it) + 1)) and len(it) == 3
+    cur = pd.read_csv(tmp_path / "r/curriculum.csv")
+    for _, g in cur.groupby("worker"):
+        assert list(g.episode) == list(range(1, len(g) + 1))
