@@ -13,7 +13,11 @@ alone. Here the ball is 1 kg on slide joints with damping 5 N s/m and a push gea
 so full push gives a terminal speed of 3 m/s per axis reached in about 0.2 s, and one
 step is 5 x 0.01 s. Directed motion covers the 16-cell corridor in about 120 of the 300
 steps (``tests/test_mazes.py`` checks a scripted controller), while random pushes
-decorrelate within a few steps and diffuse only a few metres in an episode.
+decorrelate within a few steps and diffuse only a few metres in an episode. The
+directional point has the same ball and damping; its push (gear 15 along the heading,
+through a motor on a site) gives the same 3 m/s, and its turn (gear 2 on a hinge with
+damping 0.25) about 8 rad/s; the scripted controller needs about 130 of 300 steps, and a
+full push into a wall for 300 steps does not pass it (tested).
 
 Task parameters: ``start_distance`` in [1, d_max], the start's path distance to the goal
 in cells, measured along the corridor through cell centres (d_max is the distance of

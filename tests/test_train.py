@@ -170,3 +170,13 @@ def test_two_job_sweep(tmp_path, launcher):
     for seed in (0, 1):
         meta = tmp_path / f"sweep/gridworld/friction_sampling/seed={seed}/meta.json"
         assert json.loads(meta.read_text())["status"] == "finished"
+
+
+@pytest.mark.slow
+def test_friction_learns_the_grid_world_where_the_target_alone_does_not(compose_cfg, tmp_path):
+    """The curriculum beats the target task alone (about 2 minutes; `make test-full`)."""
+    friction = run(compose_cfg("domain=gridworld", "progression=friction",
+                               "total_steps=150000"), tmp_path / "f")
+    target = run(compose_cfg("domain=gridworld", "progression=none", "total_steps=150000"),
+                 tmp_path / "t")
+    assert friction == 1.0 and target < friction
