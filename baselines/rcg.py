@@ -11,6 +11,10 @@ Pure Python and numpy over abstract start states (hashable tuples); the runner
         good = {s : low < R(s) < high};  replay.add(good)
         starts_seed = good if good else (replay.sample(300) if most were too hard
                                          else the same seeds, with a walk twice as long)
+
+Choices: when most were too hard and the replay is still empty, the seeds go back to the
+goal itself; the doubled walk is capped at ``max_walk_length``; one SampleNearby never
+collects more than ``n_states`` states (a long walk is cut there).
 """
 
 from __future__ import annotations
@@ -33,7 +37,7 @@ def sample_nearby(seeds: Sequence[State], walk: Callable, n_states: int, n_new: 
     visited: list[State] = []
     k, empty_rounds = 0, 0
     while len(visited) < n_states:
-        got = walk(seeds[k % len(seeds)], walk_length, rng)
+        got = walk(seeds[k % len(seeds)], min(walk_length, n_states - len(visited)), rng)
         visited.extend(got)
         k += 1
         empty_rounds = 0 if got else empty_rounds + 1
@@ -121,12 +125,15 @@ class ReverseCurriculum:
     def __init__(self, goal: State, walk: Callable, n_states: int = 10_000, n_new: int = 200,
                  n_old: int = 100, walk_length: int = 50, replay: str = "progress",
                  low: float = 0.1, high: float = 0.9, min_rollouts: int = 2,
-                 n_replay_seeds: int = 300, key=tuple, seed=None):
+                 n_replay_seeds: int = 300, key=tuple, seed=None,
+                 max_walk_length: int | None = None):
         if replay not in ("plain", "progress"):
             raise ValueError(f"replay must be 'plain' or 'progress', got {replay!r}")
         self.walk = walk
         self.n_states, self.n_new, self.n_old = n_states, n_new, n_old
         self.base_walk_length = self.walk_length = walk_length
+        self.max_walk_length = max_walk_length or 16 * walk_length
+        self.goal = goal
         self.low, self.high, self.min_rollouts = low, high, min_rollouts
         self.n_replay_seeds = n_replay_seeds
         self.rng = np.random.default_rng(seed)
@@ -152,8 +159,11 @@ class ReverseCurriculum:
             self.seeds, self.walk_length, fallback = good, self.base_walk_length, "good"
         elif len(hard) > len(easy) and len(self.replay):
             self.seeds, fallback = self.replay.sample(self.n_replay_seeds, self.rng), "replay"
+        elif len(hard) > len(easy):
+            self.seeds, self.walk_length, fallback = [self.goal], self.base_walk_length, "goal"
         else:
-            self.walk_length, fallback = 2 * self.walk_length, "longer_walk"
+            self.walk_length = min(2 * self.walk_length, self.max_walk_length)
+            fallback = "longer_walk"
         self.iteration += 1
         self.starts = self._new_starts()
         return {"iteration": self.iteration, "measured": len(rates), "good": len(good),

@@ -112,7 +112,8 @@ class RCGPlugin:
             n_new=int(b.n_new), n_old=int(b.n_old), walk_length=int(b.walk_length),
             replay=b.replay, low=float(b.low), high=float(b.high),
             min_rollouts=int(b.min_rollouts), n_replay_seeds=int(b.n_replay_seeds),
-            key=functools.partial(_round_key, tol=tol), seed=algo_seed)
+            key=functools.partial(_round_key, tol=tol), seed=algo_seed,
+            max_walk_length=int(b.max_walk_length))
         self.every = int(b.rollouts_per_iteration)
         self.worker_seeds = worker_seeds
         self.rollouts = 0

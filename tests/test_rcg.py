@@ -73,12 +73,19 @@ def test_fallbacks_when_no_start_is_good():
     walker = Walker("gridworld", {})
     rcg = ReverseCurriculum(walker.env.goal_state(), walker, n_states=500, n_new=50,
                             n_old=10, replay="plain", seed=0)
+    assert len(sample_nearby([(0, 1)], walker, 30, 5, 10**6, np.random.default_rng(0))) == 5
     starts = rcg.starts
     stats = rcg.iterate({s: [1, 1] for s in starts})  # all too easy
     assert stats["fallback"] == "longer_walk" and rcg.walk_length == 100
     rcg.replay.add([(0, 1)])
     stats = rcg.iterate({s: [0, 0] for s in rcg.starts})  # all too hard, replay has some
     assert stats["fallback"] == "replay" and set(rcg.seeds) == {(0, 1)}
+    for _ in range(10):  # the longer walk is capped
+        rcg.iterate({s: [1, 1] for s in rcg.starts})
+    assert rcg.walk_length == rcg.max_walk_length == 800
+    rcg.replay.items.clear()
+    stats = rcg.iterate({s: [0, 0] for s in rcg.starts})  # too hard, nothing to replay
+    assert stats["fallback"] == "goal" and rcg.seeds == [walker.env.goal_state()]
     stats = rcg.iterate({(0, 1): [1, 0], (1, 0): [1, 1]})
     assert stats["fallback"] == "good" and rcg.seeds == [(0, 1)] and rcg.walk_length == 50
 

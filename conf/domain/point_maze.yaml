@@ -17,3 +17,5 @@ budgets:                      # total env steps per run, by budget (conf/budget/
   quick: 500000               # calibrated: friction (seed 0) stops rising near 460k
   paper: 5000000
 ppo: {}                       # overrides of conf/algo/ppo.yaml for this domain
+rcg:
+  rollouts_per_iteration: 25  # ~51k steps: episodes of up to 300 steps over ~300 starts
