@@ -10,11 +10,16 @@ Pure Python and numpy over abstract start states (hashable tuples); the runner
         R(s) = success rate of the episodes started at s (>= min_rollouts each)
         good = {s : low < R(s) < high};  replay.add(good)
         starts_seed = good if good else (replay.sample(300) if most were too hard
-                                         else the same seeds, with a walk twice as long)
+                                         else the starts just tried, with a walk twice
+                                         as long)
 
-Choices: when most were too hard and the replay is still empty, the seeds go back to the
-goal itself; the doubled walk is capped at ``max_walk_length``; one SampleNearby never
-collects more than ``n_states`` states (a long walk is cut there).
+Choices: "a longer random walk" when most starts were too easy walks from the starts just
+tried (all too easy, and farther out than the seeds they came from), so the frontier
+moves out; walking again from the same seeds left RCG stuck next to the goal in the
+point maze (every start too easy, iteration after iteration). When most were too hard
+and the replay is still empty, the seeds go back to the goal itself. The doubled walk is
+capped at ``max_walk_length``; one SampleNearby never collects more than ``n_states``
+states (a long walk is cut there).
 """
 
 from __future__ import annotations
@@ -162,6 +167,7 @@ class ReverseCurriculum:
         elif len(hard) > len(easy):
             self.seeds, self.walk_length, fallback = [self.goal], self.base_walk_length, "goal"
         else:
+            self.seeds = list(dict.fromkeys(easy)) or self.seeds
             self.walk_length = min(2 * self.walk_length, self.max_walk_length)
             fallback = "longer_walk"
         self.iteration += 1

@@ -75,8 +75,9 @@ def test_fallbacks_when_no_start_is_good():
                             n_old=10, replay="plain", seed=0)
     assert len(sample_nearby([(0, 1)], walker, 30, 5, 10**6, np.random.default_rng(0))) == 5
     starts = rcg.starts
-    stats = rcg.iterate({s: [1, 1] for s in starts})  # all too easy
+    stats = rcg.iterate({s: [1, 1] for s in starts})  # all too easy: walk on from them
     assert stats["fallback"] == "longer_walk" and rcg.walk_length == 100
+    assert set(rcg.seeds) == set(starts)
     rcg.replay.add([(0, 1)])
     stats = rcg.iterate({s: [0, 0] for s in rcg.starts})  # all too hard, replay has some
     assert stats["fallback"] == "replay" and set(rcg.seeds) == {(0, 1)}
