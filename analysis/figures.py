@@ -53,7 +53,10 @@ def learning_curves(df, name: str, spec: dict, out: Path) -> list[Path]:
             stats = np.array([mean_ci(row.to_numpy()) for _, row in table.iterrows()])
             mean, hw = stats[:, 0], np.nan_to_num(stats[:, 1])
             ax.plot(table.index, mean, color=color, label=f"{label} ({table.shape[1]})")
-            ax.fill_between(table.index, mean - hw, mean + hw, color=color, alpha=0.2, lw=0)
+            lo, hi = mean - hw, mean + hw
+            if k == 100:  # a rate: the band stays within 0-100%
+                lo, hi = np.clip(lo, 0, 100), np.clip(hi, 0, 100)
+            ax.fill_between(table.index, lo, hi, color=color, alpha=0.2, lw=0)
         ax.set(title=DOMAIN_LABELS[domain], xlabel="env steps",
                ylabel="success (%)" if k == 100 else "survival (steps)")
         if ax.get_legend_handles_labels()[0]:
