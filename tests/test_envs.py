@@ -116,7 +116,6 @@ def test_gridworld_layout_is_data():
 
 
 def test_gridworld_evaluation_from_designated_start():
-    env = GridWorldMaze()
     res = envs.evaluate("gridworld", lambda obs: LEFT, episodes=1)
     # from (7,7) left 6 times to (7,1), which is a pit
     assert res["metric"] == res["success"] == 0.0 and res["return"] < -2000

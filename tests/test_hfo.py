@@ -7,7 +7,7 @@ from gymnasium.utils.env_checker import check_env
 import envs
 from envs._task import rollout
 from envs import hfo
-from envs.hfo import (BALL, GO_TO_BALL, HFO, KICKABLE, MOVE, PLAYER, SHOOT, Body)
+from envs.hfo import (BALL, GO_TO_BALL, HFO, MOVE, PLAYER, SHOOT, Body)
 from envs.hfo_real import server_args
 
 

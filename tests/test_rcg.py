@@ -4,7 +4,6 @@ import pytest
 
 from baselines.rcg import (PlainReplay, ProgressReplay, ReverseCurriculum, sample_nearby,
                            select_good, success_rates)
-from envs.gridworld import GridWorldMaze
 from runner import ConfigError
 from runner.config import validate
 from runner.rcg import Walker
