@@ -21,12 +21,13 @@ from analysis.collect import collect  # noqa: E402
 from analysis.stats import curves, mean_ci  # noqa: E402
 from analysis.tables import DOMAIN_LABELS, TABLES, scale  # noqa: E402
 from curriculum.noise import make_noise  # noqa: E402
+from curriculum.progression import Exponential, Friction, Linear  # noqa: E402
 
 
-def _save(fig, out: Path, stem: str) -> list[Path]:
+def _save(fig, out: Path, stem: str, dpi: int = 120) -> list[Path]:
     paths = [out / f"{stem}.{ext}" for ext in ("png", "pdf")]
     for p in paths:
-        fig.savefig(p, dpi=120)
+        fig.savefig(p, dpi=dpi)
     plt.close(fig)
     return paths
 
@@ -67,6 +68,46 @@ def learning_curves(df, name: str, spec: dict, out: Path) -> list[Path]:
     return _save(fig, out, f"curves_{name}")
 
 
+def synthetic_performance(n: int = 1000) -> np.ndarray:
+    """A linearly rising trend from 0 to 1 masked by a periodic wave."""
+    t = np.arange(n)
+    return np.clip(t / n + 0.15 * np.sin(2 * np.pi * t / (n / 6)), 0.0, None)
+
+
+def friction_curve(interval: int, perf: np.ndarray, seed: int = 0) -> np.ndarray:
+    f = Friction(interval, target_performance=0.9, initial_performance=0.0, seed=seed)
+    out = []
+    for p in perf:
+        f.update(float(p))
+        out.append(f.complexity(0))
+    return np.array(out)
+
+
+def figure2_progressions(out: Path) -> list[Path]:
+    """The paper's Figure 2 from synthetic inputs: exponential progressions for several
+    slopes, friction-based progressions for several intervals, and the performance that
+    drives them (a linear rise under a periodic wave)."""
+    steps = np.arange(0, 1001)
+    perf = synthetic_performance()
+    fig, axes = plt.subplots(1, 3, figsize=(13, 3.6), constrained_layout=True)
+    ax = axes[0]
+    for s in (0.2, 0.5, 1.0, 2.0, -0.5):
+        e = Exponential(t_end=800, s=s)
+        ax.plot(steps, [e.complexity(t) for t in steps], label=f"s = {s:g}")
+    ax.plot(steps, [Linear(800).complexity(t) for t in steps], "k--", lw=1, label="linear")
+    ax.set(title="Exponential progression", xlabel="time step", ylabel="complexity")
+    ax.legend(fontsize=8)
+    ax = axes[1]
+    for interval in (20, 50, 100, 200):
+        ax.plot(friction_curve(interval, perf), lw=1, label=f"i = {interval}")
+    ax.set(title="Friction-based progression", xlabel="episode", ylabel="complexity")
+    ax.legend(fontsize=8)
+    ax = axes[2]
+    ax.plot(perf, color="tab:gray")
+    ax.set(title="Performance used", xlabel="episode", ylabel="performance")
+    return _save(fig, out, "figure2_progressions", dpi=130)
+
+
 def figure5_noise(out: Path, seeds=(0, 1, 2)) -> list[Path]:
     x = np.linspace(0, 1, 501)
     fig, axes = plt.subplots(1, 3, figsize=(11, 3.4), constrained_layout=True)
@@ -94,9 +135,7 @@ def main(argv=None) -> list[Path]:
     for name, spec in TABLES.items():
         written += learning_curves(df, name, spec, args.out)
     written += figure5_noise(args.out)
-    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "scripts"))
-    from plot_progressions import main as figure2
-    written += figure2(["--out", str(args.out)])
+    written += figure2_progressions(args.out)
     print(f"{len(written)} figure files in {args.out}")
     return written
 

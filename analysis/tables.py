@@ -87,11 +87,14 @@ def bold_keys(values: dict, spec: dict) -> set:
     return chosen
 
 
-def _fmt(v, n=None) -> str:
+def _pm(m: float, hw: float, fmt: str = ".1f") -> str:
+    """``mean ± half-width``, the mean alone where there is no interval."""
+    return f"{m:{fmt}}" if math.isnan(hw) else f"{m:{fmt}} ± {hw:{fmt}}"
+
+
+def _fmt(v) -> str:
     if isinstance(v, tuple):
-        m, hw = v[0], v[1]
-        s = f"{m:.1f}" if math.isnan(hw) else f"{m:.1f} ± {hw:.1f}"
-        return s
+        return _pm(v[0], v[1])
     return "n/a" if v == "n/a" else "—"
 
 
@@ -164,7 +167,7 @@ def efficiency_table(df: pd.DataFrame, spec: dict) -> str:
                 row.append("—")
             else:
                 m, hw, n, total = steps_to_fraction_of_best(sub)
-                s = "—" if n == 0 else (f"{m:,.0f}" if math.isnan(hw) else f"{m:,.0f} ± {hw:,.0f}")
+                s = "—" if n == 0 else _pm(m, hw, ",.0f")
                 row.append(f"{s} ({n}/{total})")
         lines.append(f"| {label} | " + " | ".join(row) + " |")
     return "\n".join(lines)

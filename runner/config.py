@@ -104,6 +104,17 @@ def validate(cfg: DictConfig) -> None:
         raise ConfigError(f"config error: domain.mapping: {e}") from None
 
 
+def ppo_settings(cfg: DictConfig) -> dict:
+    """``algo`` with the domain's ``ppo`` overrides, as a plain dict."""
+    return OmegaConf.to_container(OmegaConf.merge(cfg.algo, cfg.domain.get("ppo") or {}),
+                                  resolve=True)
+
+
+def eval_interval(cfg: DictConfig, total_steps: int) -> int:
+    """``eval_every``, or the budget's number of evaluations spread over the run."""
+    return int(cfg.eval_every or max(1, total_steps // int(cfg.budget.get("evals", 20))))
+
+
 def seeds(seed: int, workers: int) -> dict:
     """Every random stream of a run from one SeedSequence: no overlap between runs
     with adjacent seeds (SB3's seed + i would overlap)."""

@@ -15,6 +15,7 @@ import numpy as np
 from omegaconf import DictConfig, OmegaConf
 
 from baselines.hts_cr import BudgetSpent, search
+from runner.config import eval_interval, ppo_settings
 from runner.io import CsvLog
 
 FIELDS = ["evaluation", "curriculum", "score", "env_steps", "best_so_far", "best_curriculum"]
@@ -54,8 +55,7 @@ def run_hts_cr(cfg: DictConfig, out: Path) -> float:
     target_steps = max(1, int(b.target_fraction * total))
     budget = float(b.budget_multiplier) * total
     runs = int(b.runs_per_evaluation)
-    algo = OmegaConf.merge(cfg.algo, cfg.domain.get("ppo") or {})
-    rollout = int(algo.n_steps) * int(cfg.workers)  # PPO trains in whole rollouts
+    rollout = int(ppo_settings(cfg)["n_steps"]) * int(cfg.workers)  # PPO trains in whole rollouts
     log = CsvLog(out / "hts_cr_search.csv", FIELDS).open()
     state = {"spent": 0, "best": -np.inf, "best_c": None}
 
@@ -71,9 +71,9 @@ def run_hts_cr(cfg: DictConfig, out: Path) -> float:
                                run_seed(cfg.seed, k), None)
             sub.progress_bar = False
             scores.append(run(sub, folder / f"run_{k}", quiet=True))
-            for heavy in ("ckpt", "model.zip"):  # keep the logs, drop the weights
-                p = folder / f"run_{k}" / heavy
-                shutil.rmtree(p, ignore_errors=True) if p.is_dir() else p.unlink(missing_ok=True)
+            # keep the sub-run's logs, drop its weights
+            shutil.rmtree(folder / f"run_{k}" / "ckpt", ignore_errors=True)
+            (folder / f"run_{k}" / "model.zip").unlink(missing_ok=True)
         score = float(np.mean(scores))
         state["spent"] += cost
         if score > state["best"]:
@@ -85,13 +85,12 @@ def run_hts_cr(cfg: DictConfig, out: Path) -> float:
               f"(best {state['best']:.4g}, {state['spent']:,}/{budget:,.0f} steps)")
         return score
 
-    best, scored = search(tuple(float(s) for s in b.sources), int(b.max_length), evaluate)
+    best, _ = search(tuple(float(s) for s in b.sources), int(b.max_length), evaluate)
     if best is None:
         raise RuntimeError(
             f"HTS-CR: the budget ({budget:,.0f} steps) cannot pay for one score "
             f"({runs} runs); raise baseline.budget_multiplier or lower the fractions")
     # The learning curve of the best curriculum: its sources, then a full run's steps on
     # the target, evaluated as usual. Written into this run's own folder.
-    final = schedule_cfg(cfg, best, source_steps, total, cfg.seed, cfg.eval_every or
-                         max(1, total // int(cfg.budget.get("evals", 20))))
+    final = schedule_cfg(cfg, best, source_steps, total, cfg.seed, eval_interval(cfg, total))
     return run(final, out, quiet=True, check_finished=False)

@@ -21,8 +21,8 @@ from omegaconf import DictConfig, OmegaConf
 import envs
 from curriculum.mapping import Mapping
 from curriculum.wrapper import CurriculumWrapper
-from runner.config import (build_progression, noise_for, seeds, validate,
-                           worker_progressions)
+from runner.config import (build_progression, eval_interval, noise_for, ppo_settings,
+                           seeds, validate, worker_progressions)
 from runner.io import CsvLog, now, read_json, run_meta, write_atomic, write_json
 
 REPO = Path(__file__).resolve().parents[1]
@@ -70,8 +70,7 @@ def build_venv(cfg: DictConfig, fns):
 
 def ppo_kwargs(cfg: DictConfig) -> dict:
     import torch.nn as nn
-    algo = OmegaConf.to_container(OmegaConf.merge(cfg.algo, cfg.domain.get("ppo") or {}),
-                                  resolve=True)
+    algo = ppo_settings(cfg)
     algo.pop("normalize_reward")
     act = {"tanh": nn.Tanh, "relu": nn.ReLU}[algo.pop("activation")]
     net = algo.pop("net_arch")
@@ -136,8 +135,7 @@ class Run:
     def __init__(self, cfg: DictConfig, out_dir: Path):
         self.cfg = cfg
         self.out = Path(out_dir)
-        total, n_evals = int(cfg.total_steps), int(cfg.budget.get("evals", 20))
-        self.eval_every = int(cfg.eval_every or max(1, total // n_evals))
+        self.eval_every = eval_interval(cfg, int(cfg.total_steps))
         self.ckpt_every = int(cfg.checkpoint_every or self.eval_every)
         self.next_eval = int(cfg.get("eval_from") or 0)
         self.next_ckpt = self.ckpt_every
