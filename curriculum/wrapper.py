@@ -62,10 +62,15 @@ class CurriculumWrapper(gym.Wrapper):
         return obs, reward, terminated, truncated, info
 
     def state_dict(self) -> dict:
+        """Step and episode counters, the progression, and the env's random generator
+        (so a resumed worker draws the tasks it would have drawn)."""
         return {"t": self.t, "episodes": self.episodes,
-                "progression": self.progression.state_dict()}
+                "progression": self.progression.state_dict(),
+                "env_rng": self.env.unwrapped.np_random.bit_generator.state}
 
     def load_state_dict(self, state: dict) -> None:
         self.t = int(state["t"])
         self.episodes = int(state["episodes"])
         self.progression.load_state_dict(state["progression"])
+        if state.get("env_rng") is not None:
+            self.env.unwrapped.np_random.bit_generator.state = state["env_rng"]

@@ -66,8 +66,10 @@ def test_friction_updated_each_episode_and_state_round_trip():
     assert info["curriculum"]["performance"] == 1.0 and info["curriculum"]["step"] == 1
     state = w.state_dict()
     w2 = make(Friction(interval=2, target_performance=1.0, formulation="speed"))
+    w2.reset(seed=123)  # a fresh worker, seeded differently
     w2.load_state_dict(state)
     assert w2.t == w.t and w2.progression.speed == w.progression.speed
+    assert (w2.env.unwrapped.np_random.random() == w.env.unwrapped.np_random.random())
     _, info = w2.reset()
     assert info["curriculum"]["task"]["length"] == 3  # c = 0.5
 
