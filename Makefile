@@ -4,7 +4,8 @@ STAMP   := .venv/.installed
 export MUJOCO_GL ?= disable
 
 .PHONY: help install run test test-full bench tables figures clean
-RUNS    ?= outputs
+# the run folders, or (a fresh clone has none) the committed aggregate of them
+RUNS    ?= $(if $(wildcard outputs),outputs,results/runs.csv)
 
 help:  ## list the targets
 	@grep -E '^[a-z-]+:.*##' $(MAKEFILE_LIST) | awk -F':.*## ' '{printf "  make %-10s %s\n", $$1, $$2}'
@@ -30,10 +31,10 @@ bench: $(STAMP)  ## benchmarks that print figures (env throughput; PPO with vs w
 	$(PY) scripts/bench_envs.py
 	$(PY) scripts/bench_ppo.py
 
-tables: $(STAMP)  ## results/runs.csv and the paper's tables from the runs under $(RUNS)
+tables: $(STAMP)  ## the paper's tables (and results/runs.csv) from $(RUNS): run folders or a runs.csv
 	$(PY) -m analysis.tables --runs $(RUNS) --out results
 
-figures: $(STAMP)  ## learning curves from the runs under $(RUNS), and Figures 2 and 5
+figures: $(STAMP)  ## learning curves from $(RUNS), and Figures 2 and 5
 	$(PY) -m analysis.figures --runs $(RUNS) --out results/figures
 
 clean:  ## remove the virtual environment and caches

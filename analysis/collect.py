@@ -1,6 +1,8 @@
 """Run folders -> one tidy frame (domain, method, formulation, workers, noise, seed,
 step, metric). A folder with a missing or half-written file is reported by name and
-skipped; it never silently drops out of a mean."""
+skipped; it never silently drops out of a mean. The same frame, saved as
+``results/runs.csv``, can be read back with :func:`load`, so the committed aggregate
+rebuilds the tables and figures without the raw run folders."""
 
 from __future__ import annotations
 
@@ -79,4 +81,31 @@ def collect(root: Path) -> tuple[pd.DataFrame, list[Skipped]]:
         except (ValueError, OSError, pd.errors.ParserError) as e:
             skipped.append(Skipped(str(path), str(e)))
     df = pd.concat(frames, ignore_index=True) if frames else pd.DataFrame(columns=COLUMNS)
+    return df, skipped
+
+
+class NoRuns(Exception):
+    """Nothing to build tables or figures from."""
+
+
+def load(source: Path) -> tuple[pd.DataFrame, list[Skipped]]:
+    """The tidy frame from a folder of runs (see :func:`collect`) or from a ``runs.csv``
+    written earlier. Raises :class:`NoRuns` when there is not a single finished run, so a
+    typo in the path never overwrites the committed results with empty tables."""
+    source = Path(source)
+    if source.is_file():
+        df = pd.read_csv(source)
+        missing = set(COLUMNS) - set(df.columns)
+        if missing:
+            raise NoRuns(f"{source} is not a runs.csv: it lacks {sorted(missing)}")
+        df, skipped = df[COLUMNS], []
+    elif source.is_dir():
+        df, skipped = collect(source)
+    else:
+        raise NoRuns(f"{source} does not exist: train first (python train.py ...) or "
+                     "read the committed aggregate with RUNS=results/runs.csv")
+    if df.empty:
+        raise NoRuns(f"no finished run under {source}"
+                     + (f" ({len(skipped)} skipped: {skipped[0].run}: {skipped[0].reason} ...)"
+                        if skipped else ""))
     return df, skipped

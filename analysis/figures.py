@@ -1,5 +1,5 @@
 """The paper's figures: learning curves per table (one panel per domain, mean and 95%
-band per method over seeds, HTS-CR's final performance dashed; Figure 4 and Appendix
+band per method over seeds, HTS-CR's final run dashed; Figure 4 and Appendix
 B), Figure 2 (progressions) and Figure 5 (the three noise kinds) from synthetic inputs.
 
     python -m analysis.figures [--runs outputs] [--out results/figures]
@@ -17,7 +17,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from analysis.collect import collect  # noqa: E402
+from analysis.collect import NoRuns, load  # noqa: E402
 from analysis.stats import curves, mean_ci  # noqa: E402
 from analysis.tables import DOMAIN_LABELS, TABLES, scale  # noqa: E402
 from curriculum.noise import make_noise  # noqa: E402
@@ -26,8 +26,8 @@ from curriculum.progression import Exponential, Friction, Linear  # noqa: E402
 
 def _save(fig, out: Path, stem: str, dpi: int = 120) -> list[Path]:
     paths = [out / f"{stem}.{ext}" for ext in ("png", "pdf")]
-    for p in paths:
-        fig.savefig(p, dpi=dpi)
+    for p in paths:  # no creation date in the PDF: the same runs give the same bytes
+        fig.savefig(p, dpi=dpi, metadata={"CreationDate": None} if p.suffix == ".pdf" else None)
     plt.close(fig)
     return paths
 
@@ -47,13 +47,13 @@ def learning_curves(df, name: str, spec: dict, out: Path) -> list[Path]:
                 continue
             table = curves(sub) * k
             color = f"C{i}"
-            if method == "hts_cr":  # the paper draws HTS-CR's final performance dashed
-                final = table.iloc[-1].mean()
-                ax.axhline(final, ls="--", color=color, label=f"{label} (final)")
-                continue
+            # HTS-CR dashed, as in the paper, but its whole final run rather than one
+            # level: the table's best is that curve's peak, which a level would hide
+            hts = method == "hts_cr"
             stats = np.array([mean_ci(row.to_numpy()) for _, row in table.iterrows()])
             mean, hw = stats[:, 0], np.nan_to_num(stats[:, 1])
-            ax.plot(table.index, mean, color=color, label=f"{label} ({table.shape[1]})")
+            ax.plot(table.index, mean, color=color, ls="--" if hts else "-",
+                    label=f"{label}{' (final run)' if hts else ''} ({table.shape[1]})")
             lo, hi = mean - hw, mean + hw
             if k == 100:  # a rate: the band stays within 0-100%
                 lo, hi = np.clip(lo, 0, 100), np.clip(hi, 0, 100)
@@ -124,11 +124,15 @@ def figure5_noise(out: Path, seeds=(0, 1, 2)) -> list[Path]:
 
 def main(argv=None) -> list[Path]:
     ap = argparse.ArgumentParser(description="Draw the paper's figures.")
-    ap.add_argument("--runs", type=Path, default=Path("outputs"))
+    ap.add_argument("--runs", type=Path, default=Path("outputs"),
+                    help="a folder of run folders, or a runs.csv written earlier")
     ap.add_argument("--out", type=Path, default=Path("results/figures"))
     args = ap.parse_args(argv)
+    try:
+        df, skipped = load(args.runs)
+    except NoRuns as e:
+        sys.exit(f"make figures: {e}; nothing written")
     args.out.mkdir(parents=True, exist_ok=True)
-    df, skipped = collect(args.runs)
     for s in skipped:
         print(f"skipped {s.run}: {s.reason}", file=sys.stderr)
     written = []

@@ -43,11 +43,16 @@ def best_performance(df: pd.DataFrame) -> tuple[float, float, int, int]:
 
 def steps_to_fraction_of_best(df: pd.DataFrame, fraction: float = 0.8):
     """Env steps for each seed to first reach ``fraction`` of the method's best mean
-    performance: ``(mean, half-width, n reached, n seeds)``."""
+    performance: ``(mean, half-width, n reached, n seeds)``. Undefined (NaN, 0 reached)
+    when the mean curve is flat: a method that learned nothing has no level to reach,
+    and "reached at the first evaluation" would read as the fastest."""
     table = curves(df)
     if table.empty:
         return math.nan, math.nan, 0, 0
-    threshold = fraction * table.mean(axis=1).max()
+    mean = table.mean(axis=1)
+    if not mean.max() > mean.min():
+        return math.nan, math.nan, 0, table.shape[1]
+    threshold = fraction * mean.max()
     reached = [int(col.index[np.argmax(col.to_numpy() >= threshold)])
                for _, col in table.items() if (col >= threshold).any()]
     m, hw, n = mean_ci(reached)

@@ -19,7 +19,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from analysis.collect import collect
+from analysis.collect import NoRuns, load
 from analysis.paper_values import DOMAINS, paper_value
 from analysis.stats import best_performance, bold, steps_to_fraction_of_best
 
@@ -194,7 +194,10 @@ def write_tables(df: pd.DataFrame, skipped, out: Path, command: str) -> list[Pat
         if name == "sota":
             text += ["## Sample efficiency (beyond the paper)", "",
                      "Env steps for each seed to first reach 80% of the method's own best "
-                     "mean performance: mean ± 95% CI, (seeds that reached it / seeds).", "",
+                     "mean performance: mean ± 95% CI, (seeds that reached it / seeds); — where "
+                     "the mean curve is flat (nothing learned). HTS-CR counts "
+                     "the steps of its final run only (its sources included), not the "
+                     "search before it, which may spend up to 10× the budget.", "",
                      efficiency_table(df, spec), ""]
         text += ["## Runs skipped", "", skipped_md, ""]
         md, tex = tables / f"{name}.md", tables / f"{name}.tex"
@@ -206,17 +209,22 @@ def write_tables(df: pd.DataFrame, skipped, out: Path, command: str) -> list[Pat
 
 def main(argv=None) -> list[Path]:
     ap = argparse.ArgumentParser(description="Rebuild the paper's tables from run folders.")
-    ap.add_argument("--runs", type=Path, default=Path("outputs"))
+    ap.add_argument("--runs", type=Path, default=Path("outputs"),
+                    help="a folder of run folders, or a runs.csv written earlier")
     ap.add_argument("--out", type=Path, default=Path("results"))
     args = ap.parse_args(argv)
-    df, skipped = collect(args.runs)
+    try:
+        df, skipped = load(args.runs)
+    except NoRuns as e:
+        sys.exit(f"make tables: {e}; nothing written")
     for s in skipped:
         print(f"skipped {s.run}: {s.reason}", file=sys.stderr)
     args.out.mkdir(parents=True, exist_ok=True)
-    df.to_csv(args.out / "runs.csv", index=False)
+    if args.runs.is_dir():  # a runs.csv given as the source is left as it is
+        df.to_csv(args.out / "runs.csv", index=False)
     command = "make tables" + (f" RUNS={args.runs}" if args.runs != Path("outputs") else "")
     written = write_tables(df, skipped, args.out, command)
-    print(f"{df.run.nunique()} runs, {len(skipped)} skipped -> {args.out / 'runs.csv'}, "
+    print(f"{df.run.nunique()} runs from {args.runs}, {len(skipped)} skipped -> "
           f"{len(written)} table files in {args.out / 'tables'}")
     return written
 

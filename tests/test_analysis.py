@@ -62,6 +62,10 @@ def test_best_performance_is_the_peak_of_the_mean_curve():
     # steps to 80% of the best mean (0.56): seed 0 at step 1, seed 1 at step 2
     sm, _, reached, total = steps_to_fraction_of_best(df)
     assert sm == pytest.approx(1.5) and reached == total == 2
+    # a flat curve (nothing learned) has no steps-to-80%, not "0 steps"
+    flat = df.assign(metric=0.0)
+    sm, _, reached, total = steps_to_fraction_of_best(flat)
+    assert math.isnan(sm) and reached == 0 and total == 2
 
 
 def test_bolding_rule():
@@ -116,3 +120,33 @@ def test_tables_and_figures_cli_write_every_file(tmp_path):
         assert f"curves_{t}.png" in names
     assert {"figure5_noise.png", "figure2_progressions.png"} <= names
     assert all(p.stat().st_size > 1000 for p in figs)
+
+
+def test_the_committed_runs_csv_rebuilds_the_same_tables(tmp_path):
+    synthetic(tmp_path / "runs")
+    tables.main(["--runs", str(tmp_path / "runs"), "--out", str(tmp_path / "a")])
+    csv = tmp_path / "a/runs.csv"
+    before = csv.read_text()
+    tables.main(["--runs", str(csv), "--out", str(tmp_path / "b")])
+    assert csv.read_text() == before  # the source is not rewritten
+    for t in tables.TABLES:
+        a = (tmp_path / f"a/tables/{t}.md").read_text()
+        b = (tmp_path / f"b/tables/{t}.md").read_text()
+        # identical but for the command line the caption quotes
+        assert a.replace(f"RUNS={tmp_path / 'runs'}`", f"RUNS={csv}`") == b
+        assert (tmp_path / f"a/tables/{t}.tex").read_text() == \
+            (tmp_path / f"b/tables/{t}.tex").read_text()
+    assert len(figures.main(["--runs", str(csv), "--out", str(tmp_path / "fig")])) == 12
+
+
+@pytest.mark.parametrize("source", ["missing", "empty", "not_runs.csv"])
+def test_no_runs_stops_without_overwriting_results(tmp_path, source):
+    (tmp_path / "empty").mkdir()
+    (tmp_path / "not_runs.csv").write_text("a,b\n1,2\n")
+    out = tmp_path / "res"
+    out.mkdir()
+    (out / "runs.csv").write_text("kept\n")
+    for cli in (tables.main, figures.main):
+        with pytest.raises(SystemExit, match="nothing written"):
+            cli(["--runs", str(tmp_path / source), "--out", str(out)])
+    assert (out / "runs.csv").read_text() == "kept\n" and sorted(out.iterdir()) == [out / "runs.csv"]

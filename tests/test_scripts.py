@@ -20,3 +20,23 @@ def test_bench_envs_prints_every_domain(capsys):
     bench.main(["--repeats", "1", "--scale", "0.01", "--domains", "gridworld", "point_maze"])
     out = capsys.readouterr().out
     assert "gridworld" in out and "point_maze" in out and "steps/s" in out
+
+
+def test_target_episodes_tells_never_reached_from_reached_and_failed(tmp_path, capsys):
+    sys.path.insert(0, "scripts")
+    try:
+        from target_episodes import main
+    finally:
+        sys.path.pop(0)
+    cols = "step,worker,complexity,performance\n"
+    (tmp_path / "reached").mkdir()
+    (tmp_path / "reached/curriculum.csv").write_text(
+        cols + "10,0,0.5,1.0\n20,1,1.0,0.0\n30,0,1.0,1.0\n40,1,1.0,0.0\n")
+    (tmp_path / "never").mkdir()
+    (tmp_path / "never/curriculum.csv").write_text(cols + "10,0,0.2,1.0\n20,0,0.6,0.5\n")
+    df = main([str(tmp_path / "reached"), str(tmp_path / "never")])
+    reached, never = df.iloc[0], df.iloc[1]
+    assert reached.target_episodes == 3 and reached.first_target_step == 20
+    assert abs(reached.target_performance - 1 / 3) < 1e-12
+    assert never.target_episodes == 0 and never.max_complexity == 0.6
+    assert "never" in capsys.readouterr().out

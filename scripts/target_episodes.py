@@ -1,0 +1,42 @@
+"""How each run's training fared on the target task itself: the highest complexity any
+worker trained at, the first env step at complexity 1, how many training episodes were
+on the target, and their mean performance (the domain's performance measure; success in
+the mazes). It reads only ``curriculum.csv``, so it tells apart a method that never
+reaches the target from one that reaches it and fails there. For RCG the complexity is
+the start's path distance over the target start's (``runner/rcg.py``).
+
+    python scripts/target_episodes.py outputs/point_maze/*/seed=*
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+import pandas as pd
+
+
+def target_episodes(run: Path, at: float = 0.999) -> dict:
+    cur = pd.read_csv(Path(run) / "curriculum.csv")
+    t = cur[cur.complexity >= at]
+    return {"run": str(run), "episodes": len(cur), "max_complexity": float(cur.complexity.max()),
+            "target_episodes": len(t),
+            "first_target_step": int(t.step.min()) if len(t) else None,
+            "target_performance": float(t.performance.mean()) if len(t) else None}
+
+
+def main(argv=None) -> pd.DataFrame:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("runs", nargs="+", type=Path, help="run folders (with curriculum.csv)")
+    args = ap.parse_args(argv)
+    rows = [target_episodes(r) for r in args.runs if (r / "curriculum.csv").exists()]
+    if not rows:
+        raise SystemExit("no curriculum.csv in the folders given")
+    df = pd.DataFrame(rows).astype({"first_target_step": "Int64"})
+    shown = df.astype(object).where(df.notna(), "never")
+    print(shown.to_string(index=False, float_format=lambda v: f"{v:.3f}"))
+    return df
+
+
+if __name__ == "__main__":
+    main()
