@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import json
 import os
+import sys
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -108,4 +109,16 @@ def load(source: Path) -> tuple[pd.DataFrame, list[Skipped]]:
         raise NoRuns(f"no finished run under {source}"
                      + (f" ({len(skipped)} skipped: {skipped[0].run}: {skipped[0].reason} ...)"
                         if skipped else ""))
+    return df, skipped
+
+
+def load_for_cli(source: Path, command: str) -> tuple[pd.DataFrame, list[Skipped]]:
+    """:func:`load` for the ``make tables`` / ``make figures`` CLIs: each skipped run on
+    stderr, and no finished run stops the command before it writes anything."""
+    try:
+        df, skipped = load(source)
+    except NoRuns as e:
+        sys.exit(f"{command}: {e}; nothing written")
+    for s in skipped:
+        print(f"skipped {s.run}: {s.reason}", file=sys.stderr)
     return df, skipped

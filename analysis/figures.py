@@ -8,7 +8,6 @@ B), Figure 2 (progressions) and Figure 5 (the three noise kinds) from synthetic 
 from __future__ import annotations
 
 import argparse
-import sys
 from pathlib import Path
 
 import matplotlib
@@ -17,7 +16,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from analysis.collect import NoRuns, load  # noqa: E402
+from analysis.collect import load_for_cli  # noqa: E402
 from analysis.stats import curves, mean_ci  # noqa: E402
 from analysis.tables import DOMAIN_LABELS, TABLES, scale  # noqa: E402
 from curriculum.noise import make_noise  # noqa: E402
@@ -128,13 +127,8 @@ def main(argv=None) -> list[Path]:
                     help="a folder of run folders, or a runs.csv written earlier")
     ap.add_argument("--out", type=Path, default=Path("results/figures"))
     args = ap.parse_args(argv)
-    try:
-        df, skipped = load(args.runs)
-    except NoRuns as e:
-        sys.exit(f"make figures: {e}; nothing written")
+    df, _ = load_for_cli(args.runs, "make figures")
     args.out.mkdir(parents=True, exist_ok=True)
-    for s in skipped:
-        print(f"skipped {s.run}: {s.reason}", file=sys.stderr)
     written = []
     for name, spec in TABLES.items():
         written += learning_curves(df, name, spec, args.out)

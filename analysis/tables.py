@@ -14,12 +14,11 @@ from __future__ import annotations
 
 import argparse
 import math
-import sys
 from pathlib import Path
 
 import pandas as pd
 
-from analysis.collect import NoRuns, load
+from analysis.collect import load_for_cli
 from analysis.paper_values import DOMAINS, paper_value
 from analysis.stats import best_performance, bold, steps_to_fraction_of_best
 
@@ -213,12 +212,7 @@ def main(argv=None) -> list[Path]:
                     help="a folder of run folders, or a runs.csv written earlier")
     ap.add_argument("--out", type=Path, default=Path("results"))
     args = ap.parse_args(argv)
-    try:
-        df, skipped = load(args.runs)
-    except NoRuns as e:
-        sys.exit(f"make tables: {e}; nothing written")
-    for s in skipped:
-        print(f"skipped {s.run}: {s.reason}", file=sys.stderr)
+    df, skipped = load_for_cli(args.runs, "make tables")
     args.out.mkdir(parents=True, exist_ok=True)
     if args.runs.is_dir():  # a runs.csv given as the source is left as it is
         df.to_csv(args.out / "runs.csv", index=False)
