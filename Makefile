@@ -3,7 +3,7 @@ PY      := .venv/bin/python
 STAMP   := .venv/.installed
 export MUJOCO_GL ?= disable
 
-.PHONY: help install run test test-full bench tables figures clean
+.PHONY: help install run test test-full bench tables figures slurm-check clean
 # the run folders, or (a fresh clone has none) the committed aggregate of them
 RUNS    ?= $(if $(wildcard outputs),outputs,results/runs.csv)
 
@@ -14,8 +14,8 @@ install: $(STAMP)  ## create .venv and install the project (editable) with its t
 
 $(STAMP): pyproject.toml constraints.txt
 	test -x $(PY) || python3.11 -m venv .venv || python3 -m venv .venv
-	$(PY) -m pip install --quiet --upgrade pip
-	$(PY) -m pip install --quiet -c constraints.txt -e '.[test]'
+	$(PY) -m pip install -qq --upgrade pip
+	$(PY) -m pip install -qq -c constraints.txt -e '.[test]'
 	touch $(STAMP)
 
 run: $(STAMP)  ## install if needed, then run the default experiment
@@ -36,6 +36,9 @@ tables: $(STAMP)  ## the paper's tables (and results/runs.csv) from $(RUNS): run
 
 figures: $(STAMP)  ## learning curves from $(RUNS), and Figures 2 and 5
 	$(PY) -m analysis.figures --runs $(RUNS) --out results/figures
+
+slurm-check: $(STAMP)  ## a one-node Slurm here (root; apt), a 4-run sweep through it, checked (not in make test)
+	PY=$(PY) scripts/slurm_check.sh
 
 clean:  ## remove the virtual environment and caches
 	rm -rf .venv .pytest_cache .hypothesis

@@ -22,6 +22,12 @@ COLUMNS = ["domain", "method", "baseline", "progression", "formulation", "worker
 # included) and the domain's fixed sample-efficiency threshold; NaN where a runs.csv
 # written before them lacks them
 RUN_COLUMNS = ["budget", "env_steps", "search_steps", "threshold"]
+# how the tables and figures show a run, read from its config.yaml (the domain's
+# ``table`` node, the progression's or baseline's ``title``); a run or runs.csv written
+# before they existed takes them from the repository's config files
+DISPLAY_COLUMNS = ["domain_label", "unit", "order", "metric_name", "label"]
+ALL_COLUMNS = COLUMNS + RUN_COLUMNS + DISPLAY_COLUMNS
+CONF = Path(__file__).resolve().parents[1] / "conf"
 
 
 @dataclass
@@ -75,7 +81,9 @@ def load_run(path: Path) -> pd.DataFrame:
     if (path / "hts_cr_search.csv").exists():
         log = pd.read_csv(path / "hts_cr_search.csv")
         search = int(log.env_steps.max()) if len(log) else 0
+    display = run_display(cfg)
     return pd.DataFrame({
+        **display,
         "domain": cfg.domain.name, "method": cfg.method, "baseline": cfg.baseline.name,
         "progression": cfg.progression.name,
         "formulation": cfg.progression.get("formulation"), "workers": int(cfg.workers),
@@ -84,7 +92,88 @@ def load_run(path: Path) -> pd.DataFrame:
         "budget": OmegaConf.select(cfg, "total_steps", default=math.nan),
         "env_steps": search + int(ev.step.max()), "search_steps": search,
         "threshold": OmegaConf.select(cfg, "domain.eval.threshold", default=math.nan),
-    })[COLUMNS + RUN_COLUMNS]
+    })[ALL_COLUMNS]
+
+
+def _repo_node(group: str, name: str):
+    """``conf/<group>/<name>.yaml`` as a plain dict, interpolations unresolved."""
+    path = CONF / group / f"{name}.yaml"
+    return OmegaConf.to_container(OmegaConf.load(path), resolve=False) if path.exists() else {}
+
+
+def domain_display(name: str, node=None) -> dict:
+    """A domain's label, unit, table order and metric name: from ``node`` (a run's
+    ``domain`` config) where it has them, else from ``conf/domain/<name>.yaml``, else
+    the name itself (unit "", last)."""
+    repo = _repo_node("domain", name)
+    table = OmegaConf.select(node, "table") if node is not None else None
+    table = table or repo.get("table") or {}
+    metric = (OmegaConf.select(node, "eval.metric") if node is not None else None) \
+        or repo.get("eval", {}).get("metric", "metric")
+    return {"domain_label": table.get("label", name), "unit": table.get("unit", ""),
+            "order": int(table.get("order", 99)), "metric_name": metric}
+
+
+def method_label(cfg) -> str:
+    """The row name: the baseline's title, or the progression's, with its noise and
+    worker count where not the defaults; the method's folder name where neither has
+    a title."""
+    b, p = cfg.baseline, cfg.progression
+    if b.name != "none":
+        return str(b.get("title") or _repo_node("baseline", b.name).get("title") or b.name)
+    title = p.get("title") or _repo_node("progression", p.name).get("title")
+    if not title:
+        return str(cfg.method)
+    title = str(title).replace("${progression.formulation}", str(p.get("formulation")))
+    if cfg.noise.kind != "none":
+        title += f", {cfg.noise.kind} noise"
+    if int(cfg.workers) != int(OmegaConf.select(cfg, "domain.workers", default=cfg.workers)):
+        title += f", {int(cfg.workers)} worker{'s' if int(cfg.workers) > 1 else ''}"
+    return title
+
+
+def default_label(method: str) -> str:
+    """A method's title from the repository's config files, for a table row with no run
+    yet: the baseline of that name, or the progression whose folder label it is."""
+    if (CONF / "baseline" / f"{method}.yaml").exists():
+        return str(_repo_node("baseline", method).get("title") or method)
+    for path in sorted((CONF / "progression").glob("*.yaml")):
+        node = _repo_node("progression", path.stem)
+        sub = {"${progression.formulation}": str(node.get("formulation"))}
+        label, title = str(node.get("label")), str(node.get("title") or method)
+        for k, v in sub.items():
+            label, title = label.replace(k, v), title.replace(k, v)
+        if label == method:
+            return title
+    return method
+
+
+def run_display(cfg) -> dict:
+    return {**domain_display(str(cfg.domain.name), cfg.domain), "label": method_label(cfg)}
+
+
+def _fill_display(df: pd.DataFrame) -> pd.DataFrame:
+    """A runs.csv written before the display columns: fill them from the config files."""
+    df = df.reindex(columns=ALL_COLUMNS)
+    df[DISPLAY_COLUMNS] = df[DISPLAY_COLUMNS].astype(object)
+    for name in df.domain.unique():
+        rows = df.domain == name
+        for k, v in domain_display(name).items():
+            df.loc[rows & df[k].isna(), k] = v
+    missing = df.label.isna()
+    if missing.any():
+        keys = ["method", "baseline", "progression", "formulation", "noise", "workers", "domain"]
+        runs = df.loc[missing, keys].drop_duplicates()
+        labels = {tuple(r): method_label(OmegaConf.create({
+            "method": r.method, "baseline": {"name": r.baseline}, "noise": {"kind": r.noise},
+            "progression": {"name": r.progression,
+                            "formulation": None if pd.isna(r.formulation) else r.formulation},
+            "workers": int(r.workers),
+            "domain": {"workers": _repo_node("domain", r.domain).get("workers", r.workers)}}))
+            for r in runs.itertuples(index=False)}
+        df.loc[missing, "label"] = [labels[tuple(r)] for r in
+                                    df.loc[missing, keys].itertuples(index=False)]
+    return df
 
 
 def collect(root: Path) -> tuple[pd.DataFrame, list[Skipped]]:
@@ -95,7 +184,7 @@ def collect(root: Path) -> tuple[pd.DataFrame, list[Skipped]]:
         except (ValueError, OSError, pd.errors.ParserError) as e:
             skipped.append(Skipped(str(path), str(e)))
     df = (pd.concat(frames, ignore_index=True) if frames
-          else pd.DataFrame(columns=COLUMNS + RUN_COLUMNS))
+          else pd.DataFrame(columns=ALL_COLUMNS))
     return df, skipped
 
 
@@ -113,7 +202,7 @@ def load(source: Path) -> tuple[pd.DataFrame, list[Skipped]]:
         missing = set(COLUMNS) - set(df.columns)
         if missing:
             raise NoRuns(f"{source} is not a runs.csv: it lacks {sorted(missing)}")
-        df, skipped = df.reindex(columns=COLUMNS + RUN_COLUMNS), []
+        df, skipped = _fill_display(df), []
     elif source.is_dir():
         df, skipped = collect(source)
     else:

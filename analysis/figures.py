@@ -19,7 +19,7 @@ import numpy as np  # noqa: E402
 
 from analysis.collect import load_for_cli  # noqa: E402
 from analysis.stats import curves, final_performance, mean_ci  # noqa: E402
-from analysis.tables import DOMAIN_LABELS, TABLES, scale  # noqa: E402
+from analysis.tables import TABLES, domain_info, resolve, scale_of  # noqa: E402
 from curriculum.noise import make_noise  # noqa: E402
 from curriculum.progression import Exponential, Friction, Linear  # noqa: E402
 
@@ -33,6 +33,7 @@ def _save(fig, out: Path, stem: str, dpi: int = 120) -> list[Path]:
 
 
 def learning_curves(df, name: str, spec: dict, out: Path) -> list[Path]:
+    spec = resolve(df, spec)
     methods = dict(spec["rows"])
     domains = [d for d in spec["domains"] if not df[(df.domain == d) & df.method.isin(methods)].empty]
     if not domains:
@@ -40,7 +41,8 @@ def learning_curves(df, name: str, spec: dict, out: Path) -> list[Path]:
     fig, axes = plt.subplots(1, len(domains), figsize=(4.2 * len(domains), 3.4),
                              squeeze=False, constrained_layout=True)
     for ax, domain in zip(axes[0], domains):
-        k = scale(domain)
+        info = domain_info(df, domain)
+        k = scale_of(info)
         for i, (method, label) in enumerate(spec["rows"]):
             sub = df[(df.domain == domain) & (df.method == method)]
             if sub.empty:
@@ -60,8 +62,8 @@ def learning_curves(df, name: str, spec: dict, out: Path) -> list[Path]:
             if k == 100:  # a rate: the band stays within 0-100%
                 lo, hi = np.clip(lo, 0, 100), np.clip(hi, 0, 100)
             ax.fill_between(table.index, lo, hi, color=color, alpha=0.2, lw=0)
-        ax.set(title=DOMAIN_LABELS[domain], xlabel="env steps",
-               ylabel="success (%)" if k == 100 else "survival (steps)")
+        ax.set(title=info["domain_label"], xlabel="env steps",
+               ylabel=f"{info['metric_name']} ({info['unit']})")
         if ax.get_legend_handles_labels()[0]:
             ax.legend(fontsize=7)
         else:

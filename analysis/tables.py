@@ -22,25 +22,23 @@ from pathlib import Path
 
 import pandas as pd
 
-from analysis.collect import load_for_cli
+from analysis.collect import default_label, domain_display, load_for_cli
 from analysis.paper_values import DOMAINS, paper_value
 from analysis.stats import (area_under_curve, best_performance, bold, final_performance,
                             steps_to_threshold)
 
-DOMAIN_LABELS = {"gridworld": "GW Maze", "point_maze": "Point Maze",
-                 "directional_point_maze": "Dir. P. M.", "ant_maze": "Ant Maze",
-                 "hfo": "2v2 HFO", "predator_prey": "Pred. Prey"}
-PERCENT = {"gridworld", "point_maze", "directional_point_maze", "ant_maze", "hfo"}
-NOT_APPLICABLE = {("rcg", "predator_prey"), ("rcg", "hfo")}
-
+# The paper's four tables: their rows (method folder names; a label of None takes the
+# method's title from its runs' config.yaml) and the paper's domains. Domain labels and
+# units come from the runs' config (``domain.table``). Methods and domains of the runs
+# that no table lists join the comparison table ("sota") after the paper's.
 TABLES = {
     "sota": {
         "title": "Comparison with the state of the art (paper Table 5), plus Uniform and "
                  "target only",
-        "rows": [("friction_sampling", "Friction-based"), ("exponential", "Exponential"),
-                 ("hts_cr", "HTS-CR (final)"), ("rcg", "Reverse curriculum"),
-                 ("uniform", "Uniform"), ("target", "Target only")],
-        "domains": DOMAINS, "groups": None},
+        "rows": [("friction_sampling", None), ("exponential", None),
+                 ("hts_cr", "HTS-CR (final)"), ("rcg", None), ("uniform", None),
+                 ("target", None)],
+        "domains": DOMAINS, "groups": None, "open": True},
     "formulations": {
         "title": "Friction formulations (paper Table 2)",
         "rows": [("friction_speed", "Speed"), ("friction_sampling", "Sampling"),
@@ -61,8 +59,67 @@ TABLES = {
 }
 
 
-def scale(domain: str) -> float:
-    return 100.0 if domain in PERCENT else 1.0
+def domain_info(df: pd.DataFrame, domain: str) -> dict:
+    """Label, unit, order and metric name of ``domain``: from its runs' config.yaml,
+    or from the repository's config where there is no run of it yet."""
+    sub = df[df.domain == domain]
+    if sub.empty or "domain_label" not in sub:
+        return domain_display(domain)
+    row = sub.iloc[0]
+    return {"domain_label": row.domain_label, "unit": row.unit, "order": int(row.order),
+            "metric_name": row.metric_name}
+
+
+def domain_label(df: pd.DataFrame, domain: str) -> str:
+    return str(domain_info(df, domain)["domain_label"])
+
+
+def scale_of(info: dict) -> float:
+    """A rate (unit %) is tabled in percent."""
+    return 100.0 if info["unit"] == "%" else 1.0
+
+
+def scale(df: pd.DataFrame, domain: str) -> float:
+    return scale_of(domain_info(df, domain))
+
+
+def not_applicable(method: str, domain: str) -> bool:
+    """A baseline's method folder on a domain it does not apply to (RCG where the env
+    offers no start states), decided by the method's registration."""
+    from runner.methods import METHODS
+    m = METHODS.get(method)
+    if m is None or method == "none":
+        return False
+    from envs import BUILT_IN, domain_config
+    return domain in BUILT_IN and m.applies(domain_config(domain)) is not None
+
+
+def resolve(df: pd.DataFrame, spec: dict) -> dict:
+    """``spec`` with its labels filled from the runs and, for an open table, the runs'
+    other methods and domains added (ordered by ``domain.table.order``)."""
+    listed = {m for t in TABLES.values() for m, _ in t["rows"]}
+    rows = list(spec["rows"])
+    domains = list(spec["domains"])
+    if spec.get("open"):
+        rows += [(m, None) for m in sorted(set(df.method) - listed)]
+        extra = sorted(set(df.domain) - set(domains),
+                       key=lambda d: (domain_info(df, d)["order"], d))
+        domains += extra
+    labels = df.drop_duplicates("method").set_index("method").label.to_dict() \
+        if "label" in df else {}
+    rows = [(m, label or labels.get(m) or default_label(m)) for m, label in rows]
+    return {**spec, "rows": rows, "domains": domains,
+            "labels": {d: domain_label(df, d) for d in domains}}
+
+
+def units_text(df: pd.DataFrame, domains) -> str:
+    """``GW Maze, Point Maze in percent; Pred. Prey in steps``: each unit's domains."""
+    by_unit: dict = {}
+    for d in domains:
+        info = domain_info(df, d)
+        unit = "percent" if info["unit"] == "%" else str(info["unit"] or "its own units")
+        by_unit.setdefault(unit, []).append(str(info["domain_label"]))
+    return "; ".join(f"{', '.join(labels)} in {unit}" for unit, labels in by_unit.items())
 
 
 def is_hts_cr(sub: pd.DataFrame) -> bool:
@@ -74,15 +131,13 @@ def cells(df: pd.DataFrame, spec: dict) -> dict:
     out = {}
     for method, _ in spec["rows"]:
         for domain in spec["domains"]:
-            if (method, domain) in NOT_APPLICABLE:
-                out[method, domain] = "n/a"
-                continue
             sub = df[(df.method == method) & (df.domain == domain)]
             if sub.empty:
-                out[method, domain] = None
+                out[method, domain] = "n/a" if not_applicable(method, domain) else None
                 continue
             m, hw, n, _ = (final_performance if is_hts_cr(sub) else best_performance)(sub)
-            out[method, domain] = (m * scale(domain), hw * scale(domain), n)
+            k = scale(df, domain)
+            out[method, domain] = (m * k, hw * k, n)
     return out
 
 
@@ -111,7 +166,7 @@ def _fmt(v) -> str:
 def markdown(values: dict, spec: dict, bolded: set, with_n: bool = True,
              extra: dict | None = None) -> str:
     """The table; ``extra`` = ``{"title": ..., method: text}`` adds a last column."""
-    head = "| Method | " + " | ".join(DOMAIN_LABELS[d] for d in spec["domains"]) + " |"
+    head = "| Method | " + " | ".join(spec["labels"][d] for d in spec["domains"]) + " |"
     if extra:
         head += f" {extra['title']} |"
     lines = [head, "|" + "---|" * (len(spec["domains"]) + 1 + bool(extra))]
@@ -134,7 +189,7 @@ def markdown(values: dict, spec: dict, bolded: set, with_n: bool = True,
 def latex(values: dict, spec: dict, bolded: set) -> str:
     cols = "c" * (len(spec["domains"]) + 1)
     out = [r"\begin{tabular}[t]{" + cols + "}", r"\hline",
-           "Method & " + " & ".join(DOMAIN_LABELS[d] for d in spec["domains"]) + r"\\",
+           "Method & " + " & ".join(spec["labels"][d] for d in spec["domains"]) + r"\\",
            r"\hline"]
     for method, label in spec["rows"]:
         row = []
@@ -154,7 +209,7 @@ def paper_cells(name: str, spec: dict) -> dict:
     for method, _ in spec["rows"]:
         for d in spec["domains"]:
             p = paper_value(name, method, d)
-            vals[method, d] = "n/a" if (method, d) in NOT_APPLICABLE else (p if p else None)
+            vals[method, d] = "n/a" if not_applicable(method, d) else (p if p else None)
     return vals
 
 
@@ -189,10 +244,10 @@ def efficiency_table(df: pd.DataFrame, spec: dict) -> str:
     lines = ["| Domain | Method | Area under the curve | Steps to threshold (reached) "
              "| Search steps |", "|---|---|---|---|---|"]
     for d in spec["domains"]:
-        k = scale(d)
+        k = scale(df, d)
         for method, label in spec["rows"]:
             sub = df[(df.method == method) & (df.domain == d)]
-            if sub.empty or (method, d) in NOT_APPLICABLE:
+            if sub.empty:
                 continue
             m, hw, _ = area_under_curve(sub)
             threshold = sub.threshold.dropna()
@@ -205,7 +260,7 @@ def efficiency_table(df: pd.DataFrame, spec: dict) -> str:
                 reach = f"{'—' if n == 0 else _pm(sm, shw, ',.0f')} ({n}/{total} reach {level})"
             search = sub.drop_duplicates("run").search_steps
             search = f"{search.mean():,.0f}" if is_hts_cr(sub) and search.notna().any() else "—"
-            lines.append(f"| {DOMAIN_LABELS[d]} | {label} | {_pm(m * k, hw * k)} | {reach} "
+            lines.append(f"| {spec['labels'][d]} | {label} | {_pm(m * k, hw * k)} | {reach} "
                          f"| {search} |")
     return "\n".join(lines)
 
@@ -216,6 +271,7 @@ def write_tables(df: pd.DataFrame, skipped, out: Path, command: str) -> list[Pat
     written = []
     skipped_md = "\n".join(f"- `{s.run}`: {s.reason}" for s in skipped) or "none"
     for name, spec in TABLES.items():
+        spec = resolve(df, spec)
         ours = cells(df, spec)
         b = bold_keys(ours, spec)
         paper = paper_cells(name, spec)
@@ -225,7 +281,7 @@ def write_tables(df: pd.DataFrame, skipped, out: Path, command: str) -> list[Pat
                 "mean ± 95% CI half-width (Student t), seeds in brackets"
                 + ("; HTS-CR: its final performance (each seed's last evaluation), as in the "
                    "paper" if name == "sota" else "")
-                + "; grid world, mazes and HFO in percent, predator-prey in steps survived. "
+                + f"; {units_text(df, spec['domains'])}. "
                 "Bold: every entry whose interval overlaps the best entry's"
                 + (" (per method pair)" if spec["groups"] else "") + ".", "",
                 "## This reproduction", "",

@@ -1,7 +1,7 @@
 """HTS-CR (Foglino et al. 2019): heuristic search over curricula of source tasks.
 
 ``search`` works over abstract, hashable tasks and a scorer, with nothing of SB3, so it
-can be tested with a fake scorer. SPEC §3 gives the algorithm:
+can be tested with a fake scorer. The algorithm (Foglino et al. 2019):
 
 1. score every ordered pair ``(a, b)`` of distinct sources (``n (n - 1)`` curricula);
 2. rank the pairs best first; ``head_score[x]`` is the sum of the ranks of the pairs

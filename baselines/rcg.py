@@ -1,4 +1,4 @@
-"""Reverse Curriculum Generation (Florensa et al. 2017), adapted to PPO; SPEC §3.
+"""Reverse Curriculum Generation (Florensa et al. 2017), adapted to PPO; docs/design.md, "Reverse curriculum".
 
 Pure Python and numpy over abstract start states (hashable tuples); the runner
 (``runner/rcg.py``) supplies the random walks and the measured successes::

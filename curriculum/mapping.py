@@ -1,7 +1,7 @@
 """Mapping functions ``Phi(c) -> task parameters``.
 
 Each parameter moves linearly from its easiest value at ``c = 0`` to its hardest at
-``c = 1`` (the paper's two mapping equations are this one line, SPEC §1); a two-valued
+``c = 1`` (the paper's two mapping equations are this one line, docs/design.md); a two-valued
 parameter switches at a threshold.
 """
 

@@ -2,7 +2,7 @@
 
 Every noise keeps ``N(0) = 0`` and ``N(1) = 1``; ``local`` and ``global`` are monotone.
 
-- ``local`` ("short") and ``global`` ("long") (SPEC §1): ``n`` increments drawn from a
+- ``local`` ("short") and ``global`` ("long") (docs/design.md): ``n`` increments drawn from a
   normal truncated to [0, 1] (mean 0.5, std ``sigma``); their cumulative sums give the
   points ``(k, sum_{j<=k} l_j)``, both axes scaled to end at (1, 1), joined by a monotone
   cubic (PCHIP, after Hyman 1983). Chosen here: ``local`` n = 40, sigma = 1.0 (many,

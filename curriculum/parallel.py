@@ -1,4 +1,5 @@
-"""Per-worker parameters for parallel workers (paper §4.3, SPEC §1)."""
+"""Per-worker parameters for parallel workers (paper §6.2; docs/design.md, "Parallel
+workers")."""
 
 from __future__ import annotations
 

@@ -8,9 +8,15 @@ the finished episode to ``progression.update``. What it applied and measured is 
 
 The env needs only ``set_task(params: dict)`` on its unwrapped instance; it knows
 nothing else of curricula.
+
+A method that chooses tasks some other way (Reverse Curriculum Generation's start
+states) plugs in a ``task_source`` (:class:`TaskSource`) instead of subclassing: the
+wrapper then asks it for each episode's task and still logs, measures and counts.
 """
 
 from __future__ import annotations
+
+from typing import Protocol, runtime_checkable
 
 import gymnasium as gym
 
@@ -18,9 +24,25 @@ from curriculum.performance import Episode, get_performance
 from curriculum.progression import Progression
 
 
+@runtime_checkable
+class TaskSource(Protocol):
+    """Chooses each episode's task in place of progression + mapping."""
+
+    def next_task(self, env) -> dict:
+        """The next episode's task for ``env`` (the unwrapped env): ``params`` (what
+        ``set_task`` receives), ``task`` (what ``info["curriculum"]["task"]`` records),
+        ``complexity`` and ``mapped_complexity``."""
+
+    def state_dict(self) -> dict:
+        """Everything needed to continue choosing as before (its random state)."""
+
+    def load_state_dict(self, state: dict) -> None:
+        ...
+
+
 class CurriculumWrapper(gym.Wrapper):
     def __init__(self, env: gym.Env, progression: Progression, mapping, performance,
-                 noise=None):
+                 noise=None, task_source: TaskSource | None = None):
         super().__init__(env)
         if not hasattr(env.unwrapped, "set_task"):
             raise ValueError(f"{env.unwrapped!r} has no set_task(params); cannot hold a curriculum")
@@ -28,20 +50,29 @@ class CurriculumWrapper(gym.Wrapper):
         self.mapping = mapping
         self.performance = get_performance(performance) if isinstance(performance, str) else performance
         self.noise = noise
+        self.task_source = task_source
         self.t = 0  # environment steps taken by this worker
         self.episodes = 0
         self._ret = 0.0
         self._len = 0
         self._applied: dict = {}
 
-    def reset(self, *, seed=None, options=None):
+    def _next_task(self) -> dict:
+        if self.task_source is not None:
+            return self.task_source.next_task(self.env.unwrapped)
         c = float(self.progression.complexity(self.t))
         mapped = float(self.noise(c)) if self.noise is not None else c
         params = self.mapping(mapped)
-        self.env.unwrapped.set_task(params)
+        return {"complexity": c, "mapped_complexity": mapped, "params": params, "task": params}
+
+    def reset(self, *, seed=None, options=None):
+        nxt = self._next_task()
+        self.env.unwrapped.set_task(nxt["params"])
         obs, info = self.env.reset(seed=seed, options=options)
         self._ret, self._len = 0.0, 0
-        self._applied = {"complexity": c, "mapped_complexity": mapped, "task": params}
+        self._applied = {"complexity": float(nxt["complexity"]),
+                         "mapped_complexity": float(nxt["mapped_complexity"]),
+                         "task": nxt["task"]}
         info["curriculum"] = dict(self._applied)
         return obs, info
 
@@ -61,12 +92,20 @@ class CurriculumWrapper(gym.Wrapper):
                                   "episode": self.episodes}
         return obs, reward, terminated, truncated, info
 
+    def call_task_source(self, method: str, *args):
+        """``task_source.<method>(*args)``: how a vec env reaches a worker's source
+        (``venv.env_method("call_task_source", "set_starts", starts)``)."""
+        return getattr(self.task_source, method)(*args)
+
     def state_dict(self) -> dict:
         """Step and episode counters, the progression, and the env's random generator
         (so a resumed worker draws the tasks it would have drawn)."""
-        return {"t": self.t, "episodes": self.episodes,
-                "progression": self.progression.state_dict(),
-                "env_rng": self.env.unwrapped.np_random.bit_generator.state}
+        state = {"t": self.t, "episodes": self.episodes,
+                 "progression": self.progression.state_dict(),
+                 "env_rng": self.env.unwrapped.np_random.bit_generator.state}
+        if self.task_source is not None:
+            state["task_source"] = self.task_source.state_dict()
+        return state
 
     def load_state_dict(self, state: dict) -> None:
         self.t = int(state["t"])
@@ -74,3 +113,5 @@ class CurriculumWrapper(gym.Wrapper):
         self.progression.load_state_dict(state["progression"])
         if state.get("env_rng") is not None:
             self.env.unwrapped.np_random.bit_generator.state = state["env_rng"]
+        if self.task_source is not None:
+            self.task_source.load_state_dict(state["task_source"])

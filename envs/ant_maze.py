@@ -1,4 +1,4 @@
-"""Ant maze: gymnasium-robotics AntMaze (v5) on the U layout, SPEC §2.
+"""Ant maze: gymnasium-robotics AntMaze (v5) on the U layout; docs/design.md, "Domains".
 
 The ant (8 actuated joints) starts upright in its default pose at a point on the corridor
 at path distance ``start_distance`` (cells, 1 .. 6) from the goal, with no position noise;

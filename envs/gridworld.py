@@ -1,4 +1,4 @@
-"""Grid-world maze (after Foglino et al. 2019), SPEC §2.
+"""Grid-world maze (after Foglino et al. 2019); docs/design.md, "Domains".
 
 Four deterministic moves; the border and ``#`` cells block. Reward by the cell the agent
 is in after its move (a blocked move "enters" the cell it stays in): +200 treasure (ends),
@@ -147,7 +147,9 @@ class GridWorldMaze(gym.Env):
         return self._obs(), reward, terminated, truncated, info
 
     # -- start states, for Reverse Curriculum Generation's random walks ---------------
+    # (envs.protocols.StartStateEnv)
     start_key = "start_cell"
+    state_scale = 1.0
 
     def agent_state(self) -> tuple:
         return self.pos

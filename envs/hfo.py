@@ -1,7 +1,7 @@
 """Half Field Offense 2v2, ``backend=builtin``: HFO's rules re-implemented in Python.
 
 **This is not the rcssserver binary.** It re-implements, from HFO's and rcssserver's
-published defaults (SPEC §2), the field, the reset, the referee and its order, the
+published defaults (docs/design.md, "Domains"), the field, the reset, the referee and its order, the
 physics constants and update equations, the 2v2 high-level state (24 features) and the
 five high-level actions, with hand-written defenders in place of agent2d's goalie and
 centre back and noise-free perception (HFO's ``--fullstate``). Absolute goal rates differ
@@ -42,7 +42,9 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
-from envs._task import check_task, rollout
+from envs._task import rollout
+from envs.hfo_task import (ACTIONS, DEFAULT_TASK, DRIBBLE, GO_TO_BALL, MOVE,  # noqa: F401
+                           N_ACTIONS, N_FEATURES, PASS, SHOOT, update_task)
 
 LENGTH, HALF_WIDTH, GOAL_HALF = 52.5, 34.0, 7.01
 MAX_DIST = math.hypot(LENGTH, 2 * HALF_WIDTH)
@@ -52,8 +54,6 @@ DASH_POWER_RATE, KICK_POWER_RATE, KICKABLE_MARGIN = 0.006, 0.027, 0.7
 KICKABLE = PLAYER["size"] + BALL["size"] + KICKABLE_MARGIN  # 1.085 m
 STAMINA_MAX, STAMINA_INC = 8000.0, 45.0
 MAX_CYCLES, UNTOUCHED_CYCLES = 500, 100
-SHOOT, PASS, DRIBBLE, MOVE, GO_TO_BALL = range(5)
-ACTIONS = ("SHOOT", "PASS", "DRIBBLE", "MOVE", "GO_TO_BALL")
 IN_GAME, GOAL, CAPTURED_BY_DEFENSE, OUT_OF_BOUNDS, OUT_OF_TIME = (
     "IN_GAME", "GOAL", "CAPTURED_BY_DEFENSE", "OUT_OF_BOUNDS", "OUT_OF_TIME")
 OFFSETS = [(1, 1), (1, -1), (-1, 1), (-1, -1), (0, 2), (0, -2), (2, 2), (2, -2), (-2, 2), (-2, -2)]
@@ -120,20 +120,13 @@ class HFO(gym.Env):
         self.noise = bool(noise)
         self.hold_agent = bool(hold_agent)  # the controlled attacker neither dashes nor kicks
         self.max_cycles = int(max_cycles)
-        self.observation_space = spaces.Box(-2.0, 1.0, (24,), np.float32)
-        self.action_space = spaces.Discrete(5)
-        self._task = {"ball_x": (0.0, 0.2), "ball_y": (-0.8, 0.8), "offense_on_ball": 0}
+        self.observation_space = spaces.Box(-2.0, 1.0, (N_FEATURES,), np.float32)
+        self.action_space = spaces.Discrete(N_ACTIONS)
+        self._task = dict(DEFAULT_TASK)
 
     # -- task ---------------------------------------------------------------------------
     def set_task(self, params: dict) -> None:
-        def rng_ok(lo, hi):
-            return lambda r: len(r) == 2 and lo <= float(r[0]) <= float(r[1]) <= hi
-
-        self._task = {**self._task, **check_task(params, {
-            "ball_x": (rng_ok(0.0, 1.0), "(min, max) with 0 <= min <= max <= 1"),
-            "ball_y": (rng_ok(-1.0, 1.0), "(min, max) with -1 <= min <= max <= 1"),
-            "offense_on_ball": (lambda v: int(v) in (0, 1) and int(v) == v, "0 or 1"),
-        })}
+        self._task = update_task(self._task, params)
 
     # -- reset --------------------------------------------------------------------------
     def _clip_field(self, x, y):

@@ -19,6 +19,8 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
+from envs.hfo_task import DEFAULT_TASK, N_ACTIONS, N_FEATURES, update_task
+
 INSTALL_HINT = ("build LARG/HFO (its README: cmake, make, make install; it builds "
                 "rcssserver and librcsc) and `pip install .` in its folder for hfo_py, then "
                 "pass hfo_binary=<HFO>/bin/HFO or put it on PATH")
@@ -50,11 +52,10 @@ class RealHFO(gym.Env):
         self.binary = hfo_binary or shutil.which("HFO")
         if not self.binary or not os.path.exists(self.binary):
             raise RuntimeError(f"hfo.backend=real cannot find the HFO server script: {INSTALL_HINT}")
-        from envs.hfo import HFO
-        self._checker = HFO()  # same task parameters and checks as the builtin backend
+        self._task = dict(DEFAULT_TASK)  # the builtin backend's parameters and checks
         self.port, self.seed_, self.connect_wait = int(port), int(seed), float(connect_wait)
-        self.observation_space = spaces.Box(-2.0, 1.0, (24,), np.float32)
-        self.action_space = spaces.Discrete(5)
+        self.observation_space = spaces.Box(-2.0, 1.0, (N_FEATURES,), np.float32)
+        self.action_space = spaces.Discrete(N_ACTIONS)
         self._server = None
         self._client = None
         self._running_task = None
@@ -64,7 +65,7 @@ class RealHFO(gym.Env):
                         hfo_py.SERVER_DOWN: "SERVER_DOWN"}
 
     def set_task(self, params: dict) -> None:
-        self._checker.set_task(params)
+        self._task = update_task(self._task, params)
 
     def _start(self, task):
         self.close()
@@ -78,7 +79,7 @@ class RealHFO(gym.Env):
 
     def reset(self, *, seed=None, options=None):
         super().reset(seed=seed)
-        task = self._checker._task
+        task = self._task
         if self._client is None or task != self._running_task:
             self._start(task)
         return np.asarray(self._client.getState(), np.float32), {"status": "IN_GAME"}

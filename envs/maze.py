@@ -1,12 +1,12 @@
-"""MuJoCo mazes (after Florensa et al. 2017), SPEC §2: a point mass and a directional
+"""MuJoCo mazes (after Florensa et al. 2017; docs/design.md, "Domains"): a point mass and a directional
 point in the G maze, built on gymnasium-robotics' maze builder (``Maze.make_maze``)
 with agents of our own made with ``dm_control.mjcf``.
 
 Layouts: ``1`` wall, ``0`` free, ``r`` the target start, ``g`` the goal; row 0 is drawn
-at the top (largest y). The SPEC's drawings are flipped vertically here so the goal sits
-top right in the G maze and top left in the U maze, as the paper's figure has them.
+at the top (largest y), so the goal sits top right in the G maze and top left in the U
+maze, as the paper's figure has them (rllab's drawings, y up, flipped).
 
-Physics (chosen, SPEC §2 "reachability" and "difficulty"): gymnasium-robotics' point
+Physics (chosen from a scripted controller and random pushes only; docs/design.md): gymnasium-robotics' point
 (1 m cells, 0.01 s per step, speed clipped at 5 m/s) cannot reach the goal from ``r``
 in 300 steps, and at frame skip 2-3 its momentum-driven random motion solves the target
 alone. Here the ball is 1 kg on slide joints with damping 5 N s/m and a push gear of 15 N,
@@ -40,7 +40,7 @@ from gymnasium import spaces
 
 from envs._task import check_task, rollout
 
-# Flipped from SPEC §2's drawings (see the module docstring).
+# Row 0 at the top (see the module docstring).
 G_MAZE = (
     "1111111",
     "10000g1",
@@ -209,7 +209,7 @@ def agent_xml(kind: str, mass: float, damping: float, push_gear: float,
 class StartStates:
     """Task parameters and start states of a maze agent (its x, y): ``set_task``, the
     uniform starts of the evaluation, and what Reverse Curriculum Generation's random
-    walks need. Needs ``layout``, ``goal``, ``success_radius``, ``position``, ``_set_xy``
+    walks need (``envs.protocols.StartStateEnv``). Needs ``layout``, ``goal``, ``success_radius``, ``position``, ``_set_xy``
     and ``start_margin`` (the clearance from the walls of an evaluation start, m)."""
 
     start_key = "start_pos"
@@ -236,6 +236,10 @@ class StartStates:
     @property
     def d_max(self) -> int:
         return self.layout.d_max
+
+    @property
+    def state_scale(self) -> float:
+        return self.layout.cell_size
 
     def agent_state(self) -> tuple:
         return tuple(float(v) for v in self.position)

@@ -1,4 +1,4 @@
-"""Predator-prey on an 11x11 grid, SPEC §2.
+"""Predator-prey on an 11x11 grid; docs/design.md, "Domains".
 
 Observation: 3 x 11 x 11 (agent, predator, food). Four moves; a move off the grid leaves
 the agent in place. Health starts at 100, -1 per step, +10 per food eaten (a new food

@@ -1,5 +1,6 @@
 """Scripted controllers that follow a maze's corridor at full speed: the reachability
-check of SPEC §2 ("a scripted controller reaches the goal from r within the cap")."""
+check of docs/design.md, "Domains" (a scripted controller reaches the goal from the
+target start well within the cap)."""
 
 from __future__ import annotations
 

@@ -10,16 +10,10 @@ from omegaconf import DictConfig, OmegaConf
 
 from curriculum.mapping import Mapping
 from curriculum.noise import NOISE_KINDS, make_noise
-from curriculum.parallel import exponential_slopes, friction_intervals
 from curriculum.performance import PERFORMANCE
-from curriculum.progression import FORMULATIONS, make_progression
+from curriculum.progression import PROGRESSIONS
 
-PROGRESSIONS = ("none", "linear", "exponential", "friction", "uniform", "schedule")
 VEC_ENVS = ("dummy", "subproc")
-# Baselines and the domains they apply to (None: all). RCG needs start states that can
-# be set and reached by random actions: not predator-prey or HFO (an opponent moves).
-BASELINES = {"none": None, "hts_cr": None,
-             "rcg": ("gridworld", "point_maze", "directional_point_maze", "ant_maze")}
 
 
 class ConfigError(ValueError):
@@ -55,7 +49,11 @@ def _fail(key, value, allowed) -> None:
 
 def validate(cfg: DictConfig) -> None:
     """Stop at start-up, before any env is built, with one clear line."""
-    from envs import DOMAINS
+    from envs import DOMAINS, register_from_config
+    try:
+        register_from_config(cfg.domain)
+    except (ValueError, ImportError, AttributeError) as e:
+        raise ConfigError(f"config error: domain.entry_point: {e}") from None
     if cfg.domain.name not in DOMAINS:
         _fail("domain.name", cfg.domain.name, sorted(DOMAINS))
     for key in ("total_steps", "workers", "eval_episodes"):
@@ -70,42 +68,34 @@ def validate(cfg: DictConfig) -> None:
         v = cfg.get(key)
         if v is not None and (not isinstance(v, int) or v < 1):
             _fail(key, v, "null or an integer >= 1")
-    p = cfg.progression
-    if p.name not in PROGRESSIONS:
-        _fail("progression.name", p.name, list(PROGRESSIONS))
-    if p.name == "friction":
-        if p.formulation not in FORMULATIONS:
-            _fail("progression.formulation", p.formulation, list(FORMULATIONS))
-        if not isinstance(p.min_interval, int) or p.min_interval < 1:
-            _fail("progression.min_interval", p.min_interval, "an integer >= 1")
-        if p.ratio is not None and p.ratio < 1:
-            _fail("progression.ratio", p.ratio, "null or a number >= 1")
-        d = cfg.domain
-        if d.target_performance <= d.initial_performance:
-            _fail("domain.target_performance", d.target_performance,
-                  f"a number > domain.initial_performance ({d.initial_performance})")
-    if p.name in ("linear", "exponential") and not 0 < p.t_end_fraction <= 1:
-        _fail("progression.t_end_fraction", p.t_end_fraction, "a number in (0, 1]")
+    d = cfg.domain
+    if d.target_performance <= d.initial_performance:
+        _fail("domain.target_performance", d.target_performance,
+              f"a number > domain.initial_performance ({d.initial_performance})")
+    cls = progression_class(cfg.progression)
+    try:  # the progression checks its own config: build the workers' instances once
+        worker_progressions(cfg)
+    except (ValueError, TypeError, KeyError) as e:
+        raise ConfigError(f"config error: progression={cfg.progression.name} "
+                          f"({cls.__name__}): {e}") from None
     if cfg.noise.kind not in NOISE_KINDS:
         _fail("noise.kind", cfg.noise.kind, list(NOISE_KINDS))
     if cfg.domain.performance not in PERFORMANCE:
         _fail("domain.performance", cfg.domain.performance, sorted(PERFORMANCE))
-    b = cfg.baseline.name
-    if b not in BASELINES:
-        _fail("baseline", b, sorted(BASELINES))
-    if BASELINES[b] is not None and cfg.domain.name not in BASELINES[b]:
-        raise NotApplicable(
-            f"config error: baseline={b} does not apply to domain={cfg.domain.name}: "
-            f"it needs start states that random actions can reach; it applies to "
-            f"{', '.join(BASELINES[b])}")
     try:
         Mapping.from_config(cfg.domain.mapping)
     except ValueError as e:
         raise ConfigError(f"config error: domain.mapping: {e}") from None
 
 
-# keys that change nothing a run computes: a folder trained with other values resumes
-DISPLAY_KEYS = ("progress_bar", "torch_threads", "replace")
+# keys (and the keys under them) that change nothing a run computes: a folder trained
+# with other values, or before they existed, resumes and is skipped as the same run
+DISPLAY_KEYS = ("progress_bar", "torch_threads", "replace", "domain.table", "progression.title",
+                "baseline.title")
+
+
+def is_display_key(key: str) -> bool:
+    return any(key == d or key.startswith(d + ".") for d in DISPLAY_KEYS)
 
 
 def _flat(d, prefix: str = "") -> dict:
@@ -126,7 +116,7 @@ def config_changes(saved: dict, requested: dict) -> list[str]:
     changed = []
     for k in sorted(set(a) | set(b)):
         old, new = a.get(k, "<absent>"), b.get(k, "<absent>")
-        if k.split(".")[0] not in DISPLAY_KEYS and old != new:
+        if not is_display_key(k) and old != new:
             changed.append(f"{k}: {old!r} -> {new!r}")
     return changed
 
@@ -156,33 +146,33 @@ def seeds(seed: int, workers: int) -> dict:
             "noise": ints[-3], "eval": ints[-2], "torch": ints[-1]}
 
 
-def worker_progressions(cfg: DictConfig) -> list[dict]:
-    """Each worker's progression as ``{"kind": ..., **kwargs}`` (plain, picklable)."""
-    p, n = cfg.progression, int(cfg.workers)
-    per_worker_steps = cfg.total_steps / n
-    if p.name == "none":
-        return [{"kind": "none"} for _ in range(n)]
-    if p.name == "schedule":  # steps in total env steps, shared evenly by the workers
-        starts = [0.0, *(float(t) / n for t in p.starts[1:])]
-        return [{"kind": "schedule", "complexities": list(p.complexities), "starts": starts}] * n
-    if p.name == "linear":
-        return [{"kind": "linear", "t_end": p.t_end_fraction * per_worker_steps}] * n
-    if p.name == "exponential":
-        return [{"kind": "exponential", "t_end": p.t_end_fraction * per_worker_steps, "s": s}
-                for s in exponential_slopes(n, p.s_min, p.s_max)]
-    seeds_ = seeds(cfg.seed, n)["progression"]
-    if p.name == "uniform":
-        return [{"kind": "uniform", "seed": s} for s in seeds_]
+def progression_class(p: DictConfig):
+    """The class a progression config names: ``_target_`` (a dotted path, for a class
+    defined outside this repository) or ``name``, registered in
+    ``curriculum.progression.PROGRESSIONS``."""
+    target = p.get("_target_")
+    if target:
+        from hydra.utils import get_class
+        try:
+            return get_class(target)
+        except Exception as e:  # noqa: BLE001 - Hydra wraps the import error
+            raise ConfigError(f"config error: progression._target_={target!r} cannot be "
+                              f"imported: {e}".splitlines()[0]) from None
+    if p.name not in PROGRESSIONS:
+        _fail("progression.name", p.name, sorted(PROGRESSIONS))
+    return PROGRESSIONS[p.name]
+
+
+def worker_progressions(cfg: DictConfig) -> list:
+    """Each worker's progression, built by its class from the run's config."""
+    n = int(cfg.workers)
+    cls = progression_class(cfg.progression)
     d = cfg.domain
-    return [{"kind": "friction", "interval": i, "target_performance": float(d.target_performance),
-             "initial_performance": float(d.initial_performance),
-             "formulation": p.formulation, "seed": s}
-            for i, s in zip(friction_intervals(n, p.min_interval, p.ratio), seeds_)]
-
-
-def build_progression(spec: dict):
-    spec = dict(spec)
-    return make_progression(spec.pop("kind"), **spec)
+    return cls.from_config(OmegaConf.to_container(cfg.progression, resolve=True), n,
+                           seeds(cfg.seed, n)["progression"],
+                           worker_steps=cfg.total_steps / n,
+                           initial_performance=float(d.initial_performance),
+                           target_performance=float(d.target_performance))
 
 
 def noise_for(cfg: DictConfig):

@@ -30,8 +30,10 @@ import pandas as pd
 from omegaconf import DictConfig, OmegaConf
 
 from baselines.hts_cr import BudgetSpent, search
-from runner.config import eval_interval, rollout_steps
+from runner.config import eval_interval, rollout_steps, validate
+from runner.folder import run_in_folder
 from runner.io import CsvLog
+from runner.ppo import train_ppo
 
 FIELDS = ["evaluation", "curriculum", "score", "tiebreak", "env_steps", "best_so_far",
           "best_curriculum"]
@@ -142,7 +144,6 @@ def target_training_performance(run_dir: Path) -> float:
 
 
 def run_hts_cr(cfg: DictConfig, out: Path) -> float:
-    from runner.run import run
     b = cfg.baseline
     split = Split.from_config(cfg)
     ledger = Ledger(split)
@@ -157,7 +158,8 @@ def run_hts_cr(cfg: DictConfig, out: Path) -> float:
             sub = schedule_cfg(cfg, curriculum, split.source_steps, split.target_steps,
                                run_seed(cfg.seed, k), None)
             sub.progress_bar = False
-            scores.append(run(sub, folder / f"run_{k}", quiet=True))
+            validate(sub)
+            scores.append(run_in_folder(sub, folder / f"run_{k}", train_ppo, quiet=True))
             ties.append(target_training_performance(folder / f"run_{k}"))
             # keep the sub-run's logs, drop its weights
             shutil.rmtree(folder / f"run_{k}" / "ckpt", ignore_errors=True)
@@ -185,4 +187,4 @@ def run_hts_cr(cfg: DictConfig, out: Path) -> float:
     final = schedule_cfg(cfg, best, split.source_steps,
                          split.total - len(best) * split.source_steps, cfg.seed,
                          eval_interval(cfg, split.total))
-    return run(final, out, quiet=True, check_finished=False)
+    return train_ppo(final, out)

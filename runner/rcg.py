@@ -19,47 +19,59 @@ import envs
 from baselines.rcg import ReverseCurriculum
 from curriculum.progression import Constant
 from curriculum.wrapper import CurriculumWrapper
-from runner.config import rollout_steps
+from envs.protocols import StartStateEnv
+from runner.config import rollout_steps, seeds
 from runner.io import CsvLog
+from runner.ppo import Run
 
-APPLIES_TO = ("gridworld", "point_maze", "directional_point_maze", "ant_maze")
 
 
-class StartListWrapper(CurriculumWrapper):
-    """A worker whose task is a start state drawn uniformly from a shared list."""
+def applies(domain: DictConfig) -> str | None:
+    """RCG needs start states that can be set and reached by random actions."""
+    kwargs = OmegaConf.to_container(domain.env, resolve=True)
+    if envs.supports(domain.name, StartStateEnv, **kwargs):
+        return None
+    return ("it needs start states that random actions can reach "
+            "(envs.protocols.StartStateEnv), which this env does not offer")
 
-    def __init__(self, env, performance, starts, seed):
-        super().__init__(env, Constant(1.0), mapping=None, performance=performance)
+
+def train_rcg(cfg: DictConfig, out) -> float:
+    """PPO on the starts RCG hands the workers (a plugin of the PPO run)."""
+    s = seeds(cfg.seed, cfg.workers)
+    return Run(cfg, out, plugin=RCGPlugin(cfg, out, s["env"], s["progression"][0])).train()
+
+
+class StartList:
+    """A worker's task source (``curriculum.wrapper.TaskSource``): a start state drawn
+    uniformly from the list RCG shares with every worker; its complexity is the start's
+    distance to the goal over the target start's."""
+
+    def __init__(self, starts, seed):
         self.starts = list(starts)
         self.rng = np.random.default_rng(seed)
 
     def set_starts(self, starts) -> None:
         self.starts = list(starts)
 
-    def reset(self, *, seed=None, options=None):
-        base = self.env.unwrapped
+    def next_task(self, env) -> dict:
         start = self.starts[int(self.rng.integers(len(self.starts)))]
-        base.set_task({base.start_key: start})
-        obs, info = self.env.reset(seed=seed, options=options)
-        c = min(1.0, base.state_distance(start) / base.d_max)
-        self._ret, self._len = 0.0, 0
-        self._applied = {"complexity": c, "mapped_complexity": c, "task": {"start": start}}
-        info["curriculum"] = dict(self._applied)
-        return obs, info
+        c = min(1.0, env.state_distance(start) / env.d_max)
+        return {"params": {env.start_key: start}, "task": {"start": start},
+                "complexity": c, "mapped_complexity": c}
 
     def state_dict(self) -> dict:
-        return {**super().state_dict(), "starts": self.starts,
-                "rng": self.rng.bit_generator.state}
+        return {"starts": self.starts, "rng": self.rng.bit_generator.state}
 
     def load_state_dict(self, state: dict) -> None:
-        super().load_state_dict(state)
         self.starts = list(state["starts"])
         self.rng.bit_generator.state = state["rng"]
 
 
 def make_rcg_worker(domain: str, env_kwargs: dict, performance: str, starts, seed: int):
     from stable_baselines3.common.monitor import Monitor
-    env = StartListWrapper(Monitor(envs.make(domain, **env_kwargs)), performance, starts, seed)
+    env = CurriculumWrapper(Monitor(envs.make(domain, **env_kwargs)), Constant(1.0),
+                            mapping=None, performance=performance,
+                            task_source=StartList(starts, seed))
     env.reset(seed=seed)
     return env
 
@@ -143,8 +155,7 @@ class RCGPlugin:
         self.domain, self.performance = d.name, d.performance
         self.walker = Walker(d.name, self.env_kwargs, int(b.walk_action_repeat))
         self.plan = iteration_plan(cfg)
-        cell = getattr(getattr(self.walker.env, "layout", None), "cell_size", None)
-        tol = float(b.dedup_tol) * (cell or 1.0)
+        tol = float(b.dedup_tol) * float(self.walker.env.state_scale)
         self.algo = ReverseCurriculum(
             self.walker.env.goal_state(), self.walker, n_states=int(b.n_states),
             n_new=self.plan["n_new"], n_old=self.plan["n_old"], walk_length=int(b.walk_length),
@@ -177,7 +188,7 @@ class RCGPlugin:
             return
         stats = self.algo.iterate(self.results)
         self.results = {}
-        venv.env_method("set_starts", self.algo.starts)
+        venv.env_method("call_task_source", "set_starts", self.algo.starts)
         self.log.append([{"step": model.num_timesteps, **stats}])
 
     def state_dict(self) -> dict:

@@ -21,7 +21,7 @@ from stable_baselines3.common.vec_env import DummyVecEnv
 
 import envs
 from omegaconf import OmegaConf
-from runner.run import make_worker
+from runner.ppo import make_worker
 
 torch.set_num_threads(1)
 

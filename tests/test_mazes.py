@@ -24,7 +24,7 @@ def test_scripted_controller_reaches_goal_from_target_start_in_half_the_cap(name
 
 @pytest.mark.parametrize("name", MAZES)
 def test_random_actions_do_not_solve_the_target(name):
-    """The difficulty half of SPEC §2: random pushes diffuse, they do not travel."""
+    """The difficulty half of the physics choice (docs/design.md, "Domains"): random pushes diffuse, they do not travel."""
     env = envs.make(name)
     env.set_task({"start_distance": env.layout.d_max})
     rng = np.random.default_rng(0)

@@ -6,8 +6,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from curriculum.progression import (Constant, Exponential, Friction, Linear, Uniform,
-                                    make_progression)
+from curriculum.progression import (PROGRESSIONS, Constant, Exponential, Friction, Linear,
+                                    Schedule, Uniform, make_progression, register)
 
 perf_seq = st.lists(st.floats(-10, 10, allow_nan=False), min_size=1, max_size=200)
 
@@ -163,23 +163,72 @@ def test_fixed_progressions_pickle():
 
 
 @pytest.mark.parametrize(
-    "build, word",
+    "build, message",
     [
-        (lambda: Linear(0), "t_end"),
-        (lambda: Exponential(-5, 1), "t_end"),
-        (lambda: Exponential(10, 0), "s"),
-        (lambda: Friction(0, 1.0), "interval"),
-        (lambda: Friction(2.5, 1.0), "interval"),
-        (lambda: Friction(5, 0.0, 0.0), "target_performance"),
-        (lambda: Friction(5, -1.0, 0.0), "target_performance"),
-        (lambda: Friction(5, 1.0, formulation="bogus"), "formulation"),
-        (lambda: Constant(1.5), "value"),
-        (lambda: make_progression("cosine"), "progression"),
+        (lambda: Linear(0), "t_end must be > 0, got 0.0"),
+        (lambda: Exponential(-5, 1), "t_end must be > 0, got -5.0"),
+        (lambda: Exponential(10, 0), "s must be non-zero, got 0"),
+        (lambda: Friction(0, 1.0), "interval must be an integer >= 1, got 0"),
+        (lambda: Friction(2.5, 1.0), "interval must be an integer >= 1, got 2.5"),
+        (lambda: Friction(5, 0.0, 0.0),
+         "target_performance must be > initial_performance, got 0.0 <= 0.0"),
+        (lambda: Friction(5, -1.0, 0.0),
+         "target_performance must be > initial_performance, got -1.0 <= 0.0"),
+        (lambda: Friction(5, 1.0, formulation="bogus"),
+         "formulation must be one of ['monotonic', 'sampling', 'speed'], got 'bogus'"),
+        (lambda: Constant(1.5), "value must lie in [0, 1], got 1.5"),
+        (lambda: Schedule([0.5], [3]), "starts must begin at 0 and increase, got [3.0]"),
+        (lambda: Schedule([0.5, 1.0], [0, 0]),
+         "starts must begin at 0 and increase, got [0.0, 0.0]"),
+        (lambda: Schedule([0.5, 1.0], [0]),
+         "complexities and starts must be non-empty and of equal length"),
+        (lambda: Schedule([1.5], [0]), "complexities must lie in [0, 1], got [1.5]"),
     ],
 )
-def test_bad_arguments_raise_at_construction(build, word):
-    with pytest.raises(ValueError, match=word):
+def test_bad_arguments_raise_at_construction(build, message):
+    with pytest.raises(ValueError) as e:
         build()
+    assert str(e.value) == message
+
+
+def test_unknown_progression_names_the_registered_ones():
+    with pytest.raises(ValueError) as e:
+        make_progression("cosine")
+    assert str(e.value) == (f"progression must be one of {sorted(PROGRESSIONS)}, "
+                            "got 'cosine'")
+
+
+def test_schedule_steps_through_its_complexities():
+    s = Schedule([0.0, 0.25, 1.0], [0, 100, 250])
+    got = [s.complexity(t) for t in (0, 99, 100, 249, 250, 10_000)]
+    assert got == [0.0, 0.0, 0.25, 0.25, 1.0, 1.0]
+    s.update(3.0)  # performance is ignored
+    assert s.complexity(150) == 0.25
+    # from a config, starts count total env steps shared by the workers
+    two = Schedule.from_config({"name": "schedule", "complexities": [0.5, 1.0],
+                                "starts": [0, 400]}, 2, [None, None])
+    assert len(two) == 2 and two[0] is not two[1]
+    assert [two[0].complexity(t) for t in (199, 200)] == [0.5, 1.0]
+
+
+def test_every_registered_progression_builds_per_worker_from_plain_dicts():
+    run = {"worker_steps": 1000.0, "initial_performance": 0.0, "target_performance": 1.0}
+    configs = {
+        "none": {}, "uniform": {}, "linear": {"t_end_fraction": 0.8},
+        "exponential": {"t_end_fraction": 0.8, "s_min": 0.2, "s_max": 2.0},
+        "friction": {"formulation": "sampling", "min_interval": 10, "ratio": None},
+        "schedule": {"complexities": [0.5], "starts": [0]},
+    }
+    assert set(configs) == set(PROGRESSIONS)
+    for name, cfg in configs.items():
+        built = PROGRESSIONS[name].from_config({"name": name, "label": name, **cfg}, 4,
+                                               [1, 2, 3, 4], **run)
+        assert len(built) == 4 and len({id(p) for p in built}) == 4, name
+        assert all(isinstance(p, PROGRESSIONS[name]) and p.name == name for p in built)
+    assert [p.interval for p in Friction.from_config(configs["friction"], 4, [1, 2, 3, 4],
+                                                     **run)] == [10, 14, 21, 30]
+    with pytest.raises(ValueError, match="registered already"):
+        register("friction")(Linear)
 
 
 @pytest.mark.parametrize("bad", [float("nan"), float("inf"), -float("inf")])

@@ -7,7 +7,7 @@ import pytest
 
 from baselines.rcg import (PlainReplay, ProgressReplay, ReverseCurriculum, sample_nearby,
                            select_good, success_rates)
-from runner import ConfigError
+from runner import NotApplicable
 from envs import DOMAINS
 from runner.config import validate
 from runner.hts_cr import Split, plan
@@ -95,10 +95,24 @@ def test_fallbacks_when_no_start_is_good():
     assert stats["fallback"] == "good" and rcg.seeds == [(0, 1)] and rcg.walk_length == 50
 
 
-@pytest.mark.parametrize("domain", ["predator_prey"])
-def test_rcg_refuses_domains_with_an_opponent(compose_cfg, domain):
-    with pytest.raises(ConfigError, match="does not apply"):
-        validate(compose_cfg(f"domain={domain}", "baseline=rcg"))
+@pytest.mark.parametrize("domain", ["predator_prey", "hfo"])
+def test_rcg_refuses_domains_with_an_opponent(compose_cfg, tmp_path, domain):
+    cfg = compose_cfg(f"domain={domain}", "baseline=rcg", "budget=smoke")
+    validate(cfg)  # the config itself is fine: the method does not apply
+    with pytest.raises(NotApplicable) as e:
+        run(cfg, tmp_path / "r")
+    assert str(e.value) == (
+        f"config error: baseline=rcg does not apply to domain={domain}: it needs start "
+        "states that random actions can reach (envs.protocols.StartStateEnv), which this "
+        "env does not offer")
+    assert not (tmp_path / "r").exists()
+
+
+@pytest.mark.parametrize("domain", ["gridworld", "point_maze", "directional_point_maze",
+                                    "ant_maze"])
+def test_rcg_applies_where_the_env_offers_start_states(compose_cfg, domain):
+    from runner.run import method_for
+    assert method_for(compose_cfg(f"domain={domain}", "baseline=rcg")).train is not None
 
 
 @pytest.mark.parametrize("domain", ["gridworld", "point_maze"])

@@ -20,10 +20,10 @@ PROGRESSIONS = ["none", "linear", "exponential", "friction", "uniform"]
 def test_every_domain_and_progression_composes(compose_cfg, domain, progression):
     cfg = compose_cfg(f"domain={domain}", f"progression={progression}", "budget=smoke")
     validate(cfg)
-    specs = worker_progressions(cfg)
-    assert len(specs) == cfg.workers
+    progs = worker_progressions(cfg)
+    assert len(progs) == cfg.workers
     if progression == "friction":
-        assert len({s["interval"] for s in specs}) == cfg.workers
+        assert len({p.interval for p in progs}) == cfg.workers
     assert cfg.out_dir.startswith(f"outputs/{domain}/")
 
 
@@ -154,19 +154,29 @@ def test_interrupted_run_resumes_without_gaps_or_duplicates(compose_cfg, tmp_pat
     assert ev.step.is_unique and ev.step.is_monotonic_increasing and ev.step.iloc[-1] == 8192
 
 
-@pytest.mark.parametrize("override, key", [
-    ("workers=0", "workers"),
-    ("total_steps=-5", "total_steps"),
-    ("progression.formulation=bogus", "progression.formulation"),
-    ("vec_env=threads", "vec_env"),
-    ("seed=-1", "seed"),
-    ("domain.target_performance=-1", "domain.target_performance"),
+@pytest.mark.parametrize("override, message", [
+    ("workers=0", "config error: workers=0 is invalid; allowed: an integer >= 1"),
+    ("total_steps=-5", "config error: total_steps=-5 is invalid; allowed: an integer >= 1"),
+    ("progression.formulation=bogus",
+     "config error: progression=friction (Friction): formulation must be one of "
+     "['monotonic', 'sampling', 'speed'], got 'bogus'"),
+    ("progression.min_interval=0",
+     "config error: progression=friction (Friction): min_interval must be an integer >= 1, "
+     "got 0"),
+    ("vec_env=threads", "config error: vec_env='threads' is invalid; allowed: ['dummy', 'subproc']"),
+    ("seed=-1", "config error: seed=-1 is invalid; allowed: an integer >= 0"),
+    ("domain.target_performance=-1",
+     "config error: domain.target_performance=-1 is invalid; allowed: a number > "
+     "domain.initial_performance (0.0)"),
+    ("progression.name=cosine",
+     "config error: progression.name='cosine' is invalid; allowed: ['exponential', "
+     "'friction', 'linear', 'none', 'schedule', 'uniform']"),
 ])
-def test_bad_config_fails_with_one_clear_line(compose_cfg, override, key):
+def test_bad_config_fails_with_one_clear_line(compose_cfg, override, message):
     cfg = compose_cfg(override)
-    with pytest.raises(ConfigError, match=key) as e:
+    with pytest.raises(ConfigError) as e:
         validate(cfg)
-    assert "\n" not in str(e.value) and "allowed" in str(e.value)
+    assert str(e.value) == message
 
 
 def _cli(*args, cwd=REPO, timeout=300):

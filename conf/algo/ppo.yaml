@@ -1,5 +1,5 @@
-# stable-baselines3 PPO. After Stable-Baselines 2 PPO2's defaults (SPEC §4) with
-# n_steps 256 / batch 256 (SPEC: far faster learning on the point maze than 2048).
+# stable-baselines3 PPO. After Stable-Baselines 2 PPO2's defaults (docs/design.md, "PPO")
+# with n_steps 256 / batch 256 (far faster learning on the point maze than 2048).
 # A domain overrides any key in its own `ppo:` block, the same for every method.
 learning_rate: 2.5e-4
 n_steps: 256

@@ -21,6 +21,7 @@
 #   python -m runner.hts_cr_plan domain=<domain> [budget=<budget>]
 # prints "hts_cr plan: pairs=12/12 len3=8/24 len4=2/24 ..." (3 on the ant and HFO).
 name: hts_cr
+title: HTS-CR                # display only: the row's name in tables and figures
 sources: [0.0, 0.25, 0.5, 0.75]
 max_length: 4
 runs_per_evaluation: 5

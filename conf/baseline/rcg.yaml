@@ -1,6 +1,7 @@
-# Reverse Curriculum Generation (Florensa et al. 2017), SPEC §3: for domains whose
+# Reverse Curriculum Generation (Florensa et al. 2017), docs/design.md: for domains whose
 # start state can be set and reached by random actions (grid world, the three mazes).
 name: rcg
+title: Reverse curriculum    # display only: the row's name in tables and figures
 # Iterations sized from the budget (runner.rcg.iteration_plan; python scripts/rcg_walks.py
 # prints the arithmetic per maze): PPO rollouts per iteration so that `iterations` fit in
 # total_steps, and N_new + N_old cut (2:1) where needed so that, with every episode at

@@ -1,5 +1,6 @@
-# Ant U maze (SPEC §2): gymnasium-robotics AntMaze v5, 4 m cells, success radius 1 m.
+# Ant U maze (docs/design.md, "Domains"): gymnasium-robotics AntMaze v5, 4 m cells, success radius 1 m.
 name: ant_maze
+table: {label: Ant Maze, unit: "%", order: 4}   # display only; % = a rate x 100
 env: {}
 mapping:
   start_distance: {easy: 1.0, hard: 6.0}    # cells along the corridor to the goal

@@ -1,5 +1,6 @@
-# Directional-point G maze (SPEC §2); physics in envs/maze.py's docstring.
+# Directional-point G maze (docs/design.md, "Domains"); physics in envs/maze.py's docstring.
 name: directional_point_maze
+table: {label: Dir. P. M., unit: "%", order: 3}   # display only; % = a rate x 100
 env: {}
 mapping:
   start_distance: {easy: 1.0, hard: 16.0}   # cells along the corridor to the goal

@@ -1,5 +1,6 @@
-# Grid-world maze (SPEC §2). Layout and rewards are the paper's, as read in SPEC.
+# Grid-world maze (docs/design.md, "Domains"). Layout and rewards as read from the paper.
 name: gridworld
+table: {label: GW Maze, unit: "%", order: 1}   # display only; % = a rate x 100
 env: {}                       # keyword overrides for envs.make (e.g. layout: [...])
 mapping:                      # curriculum.mapping: easy at c = 0, hard at c = 1
   start_distance: {easy: 1.0, hard: 14.0}   # path distance to the treasure

@@ -1,7 +1,8 @@
-# Half Field Offense 2v2 (SPEC §2). backend: builtin (HFO's rules re-implemented in
+# Half Field Offense 2v2 (docs/design.md, "Domains"). backend: builtin (HFO's rules re-implemented in
 # Python, hand-written defenders; absolute goal rates differ from the paper's) or real
 # (LARG/HFO through hfo_py, for those who have it built): domain.env.backend=real
 name: hfo
+table: {label: 2v2 HFO, unit: "%", order: 5}   # display only; % = a rate x 100
 env:
   backend: builtin
 mapping:

@@ -1,5 +1,6 @@
-# Point-mass G maze (SPEC §2); physics in envs/maze.py's docstring.
+# Point-mass G maze (docs/design.md, "Domains"); physics in envs/maze.py's docstring.
 name: point_maze
+table: {label: Point Maze, unit: "%", order: 2}   # display only; % = a rate x 100
 env: {}
 mapping:
   start_distance: {easy: 1.0, hard: 16.0}   # cells along the corridor to the goal

@@ -1,5 +1,6 @@
-# Predator-prey (SPEC §2).
+# Predator-prey (docs/design.md, "Domains").
 name: predator_prey
+table: {label: Pred. Prey, unit: steps, order: 6}   # display only; % = a rate x 100
 env: {}
 mapping:
   food_share: {easy: 0.3, hard: 0.02}   # share of cells holding food (chosen)

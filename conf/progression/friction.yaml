@@ -3,5 +3,6 @@
 name: friction
 formulation: sampling    # sampling | monotonic | speed
 label: friction_${progression.formulation}
+title: Friction-based (${progression.formulation})   # display only
 min_interval: ${domain.friction.min_interval}
 ratio: null

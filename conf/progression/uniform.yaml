@@ -3,3 +3,4 @@
 # the paper). Also the neutral reference the quick budgets are calibrated on.
 name: uniform
 label: uniform
+title: Uniform              # display only: the row's name in tables and figures

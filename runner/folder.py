@@ -1,0 +1,85 @@
+"""A run folder's lifecycle: the folder describes itself with ``config.yaml`` (the
+resolved config) and ``meta.json`` (commit, versions, host, times, attempts, status).
+Running the same config on the same folder again resumes (the method's own
+checkpoints) or skips a finished run; a folder holding another config stops, or with
+``replace=true`` is moved aside. What trains inside the folder is the caller's
+``train(cfg, out) -> final metric``: this module knows no method."""
+
+from __future__ import annotations
+
+import sys
+import time
+from pathlib import Path
+from typing import Callable
+
+from omegaconf import DictConfig, OmegaConf
+
+from runner.config import ConfigError, config_changes
+from runner.io import now, read_json, run_meta, write_json
+
+REPO = Path(__file__).resolve().parents[1]
+
+Train = Callable[[DictConfig, Path], float]
+
+
+def run_in_folder(cfg: DictConfig, out: Path, train: Train, quiet: bool = False) -> float:
+    """``train`` in ``out`` with the folder's lifecycle; the final metric. A finished run
+    is not trained again: its recorded metric is returned."""
+    out = Path(out)
+    check_same_config(cfg, out)
+    out.mkdir(parents=True, exist_ok=True)
+    meta_path = out / "meta.json"
+    meta = read_json(meta_path) if meta_path.exists() else {}
+    if meta.get("status") == "finished":
+        if not quiet:
+            print(f"{out}: finished already (final {cfg.domain.eval.metric} "
+                  f"{meta.get('final_metric')}); skipped")
+        return float(meta["final_metric"])
+    OmegaConf.save(cfg, out / "config.yaml", resolve=True)
+    meta.update(run_meta(REPO))
+    meta.update({"domain": cfg.domain.name, "method": cfg.method, "seed": cfg.seed,
+                 "status": "running", "total_steps": int(cfg.total_steps)})
+    meta.setdefault("start_time", now())
+    if meta.get("attempts"):
+        meta["resumed_at"] = [*meta.get("resumed_at", []), now()]
+    meta["attempts"] = meta.get("attempts", 0) + 1
+    write_json(meta_path, meta)
+    t0 = time.perf_counter()
+    try:
+        final = train(cfg, out)
+    except KeyboardInterrupt:
+        meta.update(status="interrupted", end_time=now())
+        write_json(meta_path, meta)
+        raise
+    except BaseException as e:
+        meta.update(status="failed", end_time=now(), error=f"{type(e).__name__}: {e}")
+        write_json(meta_path, meta)
+        raise
+    meta.update(status="finished", end_time=now(), final_metric=final,
+                wall_seconds=round(meta.get("wall_seconds", 0) + time.perf_counter() - t0, 1))
+    write_json(meta_path, meta)
+    if not quiet:
+        print(f"{out}: final {cfg.domain.eval.metric} on the target task = {final:.4g}")
+    return final
+
+
+def check_same_config(cfg: DictConfig, out: Path) -> None:
+    """A folder that holds a run (finished or not) of another config is never resumed
+    or skipped as if it were this one: stop naming the differing keys, or with
+    ``replace=true`` move it aside and train afresh."""
+    saved = out / "config.yaml"
+    if not saved.exists():
+        return
+    changes = config_changes(OmegaConf.to_container(OmegaConf.load(saved), resolve=True),
+                             OmegaConf.to_container(cfg, resolve=True))
+    if not changes:
+        return
+    if cfg.get("replace"):
+        aside = out.with_name(f"{out.name}.replaced-{now().replace(':', '')}")
+        out.rename(aside)
+        print(f"{out}: held another config; moved to {aside}", file=sys.stderr)
+        return
+    shown = "; ".join(changes[:8]) + (f"; and {len(changes) - 8} more" if len(changes) > 8 else "")
+    raise ConfigError(
+        f"config error: {out} holds a run of another config ({shown}); rerun with "
+        f"replace=true to move it aside and train afresh, or choose another out_dir")

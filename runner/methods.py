@@ -1,0 +1,57 @@
+"""The methods a run can train, by ``baseline.name``: one registration each.
+
+A method is a ``train(cfg, out) -> final metric`` run inside its folder's lifecycle
+(``runner.folder``) and a test of whether it applies to a domain (``None`` when it does,
+else the reason it does not). ``none`` is PPO on the progression the config names; a
+baseline that replaces the progression registers here with :func:`register`."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Callable
+
+from omegaconf import DictConfig
+
+from runner.folder import Train
+
+
+@dataclass(frozen=True)
+class Method:
+    train: Train
+    # domain config -> None when the method applies, else why it does not
+    applies: Callable[[DictConfig], str | None]
+
+
+METHODS: dict[str, Method] = {}
+
+
+def register(name: str, train: Train, applies=lambda domain: None) -> None:
+    if name in METHODS:
+        raise ValueError(f"method {name!r} is registered already")
+    METHODS[name] = Method(train, applies)
+
+
+def _ppo(cfg: DictConfig, out: Path) -> float:
+    from runner.ppo import train_ppo
+    return train_ppo(cfg, out)
+
+
+def _rcg(cfg: DictConfig, out: Path) -> float:
+    from runner.rcg import train_rcg
+    return train_rcg(cfg, out)
+
+
+def _rcg_applies(domain: DictConfig) -> str | None:
+    from runner.rcg import applies
+    return applies(domain)
+
+
+def _hts_cr(cfg: DictConfig, out: Path) -> float:
+    from runner.hts_cr import run_hts_cr
+    return run_hts_cr(cfg, out)
+
+
+register("none", _ppo)
+register("rcg", _rcg, _rcg_applies)
+register("hts_cr", _hts_cr)

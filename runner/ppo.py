@@ -1,0 +1,295 @@
+"""PPO training in a run folder: the workers (Monitor -> env -> CurriculumWrapper), the
+vec env, PPO's settings, the evaluation, checkpoints and the callback that logs them.
+
+``train_ppo(cfg, out)`` trains (or resumes from ``out/ckpt``) and returns the final
+evaluation metric; it writes ``curriculum.csv`` (one row per finished episode),
+``eval.csv``, SB3's ``progress.csv`` and TensorBoard events, ``ckpt/`` and
+``model.zip``. The folder's lifecycle (``config.yaml``, ``meta.json``, skipping a
+finished run) is ``runner.folder``'s.
+"""
+
+from __future__ import annotations
+
+import functools
+import pickle
+import shutil
+from pathlib import Path
+
+import numpy as np
+from omegaconf import DictConfig, OmegaConf
+
+import envs
+from curriculum.mapping import Mapping
+from curriculum.wrapper import CurriculumWrapper
+from runner.config import eval_interval, noise_for, ppo_settings, seeds, worker_progressions
+from runner.io import CsvLog, write_atomic
+
+CURRICULUM_FIELDS = ["step", "worker", "episode", "worker_step", "complexity",
+                     "mapped_complexity", "performance", "return", "length"]
+
+
+def make_worker(domain: str, env_kwargs: dict, progression, mapping: dict,
+                performance: str, noise, seed: int, entry: dict | None = None):
+    """One worker's env inside its own curriculum (module level: SubprocVecEnv pickles it).
+    ``entry``: the domain's ``entry_point`` and ``evaluate`` when it comes from outside
+    ``envs`` (a subprocess worker registers it again)."""
+    from stable_baselines3.common.monitor import Monitor
+    if entry and entry.get("entry_point"):
+        envs.register(domain, entry["entry_point"], entry.get("evaluate"))
+    env = Monitor(envs.make(domain, **env_kwargs))
+    wrapped = CurriculumWrapper(env, progression,
+                                Mapping.from_config(mapping), performance, noise)
+    wrapped.reset(seed=seed)  # seeds the env's generator once; later resets continue it
+    return wrapped
+
+
+def worker_factories(cfg: DictConfig):
+    d = cfg.domain
+    env_kwargs = OmegaConf.to_container(d.env, resolve=True)
+    mapping = OmegaConf.to_container(d.mapping, resolve=True)
+    noise = noise_for(cfg)
+    env_seeds = seeds(cfg.seed, cfg.workers)["env"]
+    entry = {"entry_point": d.get("entry_point"), "evaluate": d.get("evaluate")}
+    return [functools.partial(make_worker, d.name, env_kwargs, prog, mapping, d.performance,
+                              noise, s, entry)
+            for prog, s in zip(worker_progressions(cfg), env_seeds)]
+
+
+def build_venv(cfg: DictConfig, fns):
+    from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv
+    if cfg.vec_env == "subproc":
+        import multiprocessing
+        # Inside a joblib (loky) job the default start method is 'loky', which
+        # multiprocessing cannot find a context for (docs/design.md, Platform): force forkserver.
+        multiprocessing.set_start_method("forkserver", force=True)
+        venv = SubprocVecEnv(fns, start_method="forkserver")
+    else:
+        venv = DummyVecEnv(fns)
+    if cfg.algo.normalize_reward:
+        from stable_baselines3.common.vec_env import VecNormalize
+        venv = VecNormalize(venv, norm_obs=False, norm_reward=True, gamma=cfg.algo.gamma)
+    return venv
+
+
+def ppo_kwargs(cfg: DictConfig) -> dict:
+    import torch.nn as nn
+    algo = ppo_settings(cfg)
+    algo.pop("normalize_reward")
+    act = {"tanh": nn.Tanh, "relu": nn.ReLU}[algo.pop("activation")]
+    net = algo.pop("net_arch")
+    return {**algo, "policy_kwargs": {"net_arch": net, "activation_fn": act}}
+
+
+class Evaluator:
+    """The domain's evaluation on the target task, with the run's fixed eval seed.
+
+    ``domain.eval.deterministic`` picks the policy's mode (its greedy action) or its own
+    stochastic actions. Stochastic actions are drawn from torch's global generator, so
+    the evaluation forks it: it runs on a generator seeded from the run's eval seed and
+    the step, and training's random stream continues as if no evaluation had run."""
+
+    def __init__(self, cfg: DictConfig):
+        self.domain = cfg.domain.name
+        self.episodes = int(cfg.eval_episodes)
+        self.deterministic = bool(cfg.domain.eval.deterministic)
+        self.seed = seeds(cfg.seed, cfg.workers)["eval"]
+        self.env_kwargs = OmegaConf.to_container(cfg.domain.env, resolve=True)
+        self.task = Mapping.from_config(cfg.domain.mapping)(1.0)
+
+    def __call__(self, model) -> dict:
+        import torch
+
+        def policy(obs):
+            return model.predict(obs, deterministic=self.deterministic)[0]
+        torch_seed = int(np.random.SeedSequence([self.seed, int(model.num_timesteps)])
+                         .generate_state(1)[0])
+        with torch.random.fork_rng(devices=[]):
+            torch.manual_seed(torch_seed)
+            return envs.evaluate(self.domain, policy, self.episodes, self.seed, self.task,
+                                 **self.env_kwargs)
+
+
+def _callback_class():
+    from stable_baselines3.common.callbacks import BaseCallback
+
+    class RunMonitor(BaseCallback):
+        """Logs finished episodes, evaluates, checkpoints and shows progress."""
+
+        def __init__(self, run: "Run"):
+            super().__init__()
+            self.run = run
+            self.rows: list[dict] = []
+
+        def _on_step(self) -> bool:
+            for i, info in enumerate(self.locals["infos"]):
+                rec = info.get("curriculum")
+                if rec and "performance" in rec:
+                    row = {"step": self.num_timesteps, "worker": i, "episode": rec["episode"],
+                           "worker_step": rec["step"], "complexity": rec["complexity"],
+                           "mapped_complexity": rec["mapped_complexity"],
+                           "performance": rec["performance"], "return": rec["return"],
+                           "length": rec["length"]}
+                    row.update({f"task.{k}": v for k, v in rec["task"].items()})
+                    self.rows.append(row)
+                    if self.run.plugin:
+                        self.run.plugin.on_episode(i, rec)
+            self.run.bar.update(self.num_timesteps - self.run.bar.n)
+            return True
+
+        def _on_rollout_end(self) -> None:
+            self.run.curriculum_log.append(self.rows)
+            self.rows = []
+            if self.run.plugin:
+                self.run.plugin.after_rollout(self.model, self.run.venv)
+            self.run.after_rollout(self.model)
+
+    return RunMonitor
+
+
+class Run:
+    """One PPO training in ``out_dir``. ``plugin``: a method that sets the workers' tasks
+    itself (RCG): it supplies the worker factories, sees every finished episode and
+    acts after each rollout, and checkpoints with the run."""
+
+    def __init__(self, cfg: DictConfig, out_dir: Path, plugin=None):
+        self.cfg = cfg
+        self.out = Path(out_dir)
+        self.eval_every = eval_interval(cfg, int(cfg.total_steps))
+        self.ckpt_every = int(cfg.checkpoint_every or self.eval_every)
+        self.next_eval = int(cfg.get("eval_from") or 0)
+        self.next_ckpt = self.ckpt_every
+        self.last_eval: dict | None = None
+        self.evaluate = Evaluator(cfg)
+        self.plugin = plugin
+        task_keys = (plugin.task_fields if plugin
+                     else [f"task.{k}" for k in cfg.domain.mapping])
+        self.curriculum_log = CsvLog(self.out / "curriculum.csv", CURRICULUM_FIELDS + task_keys)
+        self.eval_log = CsvLog(self.out / "eval.csv", None)
+        self.bar = None
+        self.venv = None
+
+    # -- checkpoints ------------------------------------------------------------------
+    def save_checkpoint(self, model) -> None:
+        import torch
+        ckpt = self.out / "ckpt"
+        ckpt.mkdir(exist_ok=True)
+        name = f"step_{model.num_timesteps:012d}"
+        tmp = ckpt / f".{name}.tmp"
+        shutil.rmtree(tmp, ignore_errors=True)
+        tmp.mkdir()
+        model.save(tmp / "model.zip")
+        if hasattr(self.venv, "ret_rms"):  # VecNormalize: its running statistics
+            with open(tmp / "reward_norm.pkl", "wb") as f:
+                pickle.dump({"ret_rms": self.venv.ret_rms, "returns": self.venv.returns}, f)
+        state = {"num_timesteps": model.num_timesteps,
+                 "workers": self.venv.env_method("state_dict"),
+                 "rows": {"curriculum": self.curriculum_log.rows, "eval": self.eval_log.rows},
+                 "next_eval": self.next_eval, "last_eval": self.last_eval,
+                 "plugin": self.plugin.state_dict() if self.plugin else None,
+                 "torch_rng": torch.get_rng_state(), "numpy_rng": np.random.get_state()}
+        with open(tmp / "state.pkl", "wb") as f:
+            pickle.dump(state, f)
+        final = ckpt / name
+        shutil.rmtree(final, ignore_errors=True)
+        tmp.rename(final)
+        write_atomic(ckpt / "latest", name + "\n")
+        for old in ckpt.glob("step_*"):
+            if old.name != name:
+                shutil.rmtree(old, ignore_errors=True)
+
+    def load_checkpoint(self):
+        latest = self.out / "ckpt" / "latest"
+        if not latest.exists():
+            return None
+        path = self.out / "ckpt" / latest.read_text().strip()
+        with open(path / "state.pkl", "rb") as f:
+            state = pickle.load(f)
+        return path, state
+
+    # -- evaluation -------------------------------------------------------------------
+    def run_eval(self, model) -> None:
+        res = self.evaluate(model)
+        row = {"step": model.num_timesteps, "metric": res["metric"], "episodes": res["episodes"],
+               **{k: v for k, v in res.items() if k not in ("metric", "episodes")}}
+        if self.eval_log.fields is None:
+            self.eval_log.fields = list(row)
+            self.eval_log.open()
+        self.eval_log.append([row])
+        self.last_eval = row
+        self.next_eval = model.num_timesteps + self.eval_every
+        self.bar.set_postfix(eval=f"{res['metric']:.3g}", refresh=False)
+
+    def after_rollout(self, model) -> None:
+        if model.num_timesteps >= self.next_eval:
+            self.run_eval(model)
+        if model.num_timesteps >= self.next_ckpt:
+            self.save_checkpoint(model)
+            self.next_ckpt = model.num_timesteps + self.ckpt_every
+
+    # -- the run ----------------------------------------------------------------------
+    def train(self) -> float:
+        import torch
+        from stable_baselines3 import PPO
+        from stable_baselines3.common.logger import configure
+        from stable_baselines3.common.utils import set_random_seed
+        from tqdm import tqdm
+
+        cfg = self.cfg
+        total = int(cfg.total_steps)
+        torch.set_num_threads(int(cfg.torch_threads))
+        self.venv = build_venv(cfg, self.plugin.factories() if self.plugin
+                               else worker_factories(cfg))
+        resumed = self.load_checkpoint()
+        if (self.out / "progress.csv").exists():  # SB3 rewrites it: keep the old segment
+            k = len(list(self.out.glob("progress.*.csv")))
+            (self.out / "progress.csv").rename(self.out / f"progress.{k}.csv")
+        logger = configure(str(self.out), ["csv", "tensorboard"])
+        if resumed:
+            path, state = resumed
+            model = PPO.load(path / "model.zip", env=self.venv, device="cpu")
+            if (path / "reward_norm.pkl").exists():
+                with open(path / "reward_norm.pkl", "rb") as f:
+                    norm = pickle.load(f)
+                self.venv.ret_rms, self.venv.returns = norm["ret_rms"], norm["returns"]
+            for i, w in enumerate(state["workers"]):
+                self.venv.env_method("load_state_dict", w, indices=[i])
+            self.curriculum_log.open(keep_rows=state["rows"]["curriculum"])
+            if self.eval_log.path.exists():
+                self.eval_log.open(keep_rows=state["rows"]["eval"])
+            self.next_eval, self.last_eval = state["next_eval"], state["last_eval"]
+            if self.plugin:
+                self.plugin.load_state_dict(state["plugin"])
+                self.plugin.open_logs(keep_rows=state["plugin"]["log_rows"])
+            self.next_ckpt = model.num_timesteps + self.ckpt_every
+            torch.set_rng_state(state["torch_rng"])
+            np.random.set_state(state["numpy_rng"])
+        else:
+            set_random_seed(seeds(cfg.seed, cfg.workers)["torch"])
+            model = PPO("MlpPolicy", self.venv, device="cpu", verbose=0, **ppo_kwargs(cfg))
+            self.curriculum_log.open()
+            if self.plugin:
+                self.plugin.open_logs()
+        model.set_logger(logger)
+        self.bar = tqdm(total=total, initial=model.num_timesteps, unit="step",
+                        desc=f"{cfg.domain.name}/{cfg.method}/seed={cfg.seed}",
+                        disable=not cfg.progress_bar, mininterval=1.0, dynamic_ncols=True)
+        try:
+            if model.num_timesteps == 0 and self.next_eval == 0:
+                self.run_eval(model)
+            remaining = total - model.num_timesteps
+            if remaining > 0:
+                model.learn(total_timesteps=remaining, reset_num_timesteps=False,
+                            callback=_callback_class()(self))
+            if self.last_eval is None or self.last_eval["step"] < model.num_timesteps:
+                self.run_eval(model)
+            self.save_checkpoint(model)
+            model.save(self.out / "model.zip")
+        finally:
+            self.bar.close()
+            self.venv.close()
+        return float(self.last_eval["metric"])
+
+
+def train_ppo(cfg: DictConfig, out: Path) -> float:
+    """The plain method: PPO on the workers' own progressions."""
+    return Run(cfg, out).train()

@@ -1,0 +1,55 @@
+"""Train a fixed matrix of small runs and print the sha256 of each run's
+``curriculum.csv`` and ``eval.csv``: the check that a refactor changed no result.
+
+    python scripts/fingerprint.py OUT [--steps 4096] > before.txt   # on the old commit
+    python scripts/fingerprint.py OUT2 > after.txt                   # on the new one
+    diff before.txt after.txt                                        # nothing: unchanged
+
+Every domain with friction, and the grid world and point maze with every other method
+(RCG, HTS-CR, noise, one worker), each a few thousand steps with two evaluations.
+"""
+
+from __future__ import annotations
+
+import argparse
+import hashlib
+from pathlib import Path
+
+MATRIX = [
+    *[(d, "algorithm=friction") for d in ("gridworld", "point_maze", "directional_point_maze",
+                                          "ant_maze", "hfo", "predator_prey")],
+    *[(d, f"algorithm={a}") for d in ("gridworld", "point_maze")
+      for a in ("target", "uniform", "exponential", "rcg")],
+    ("gridworld", "progression=linear"),
+    ("gridworld", "algorithm=friction noise=local"),
+    ("gridworld", "algorithm=friction noise=random"),
+    ("point_maze", "algorithm=exponential workers=1"),
+    ("gridworld", "algorithm=hts_cr"),
+]
+
+
+def digest(path: Path) -> str:
+    return hashlib.sha256(path.read_bytes()).hexdigest()[:16] if path.exists() else "absent"
+
+
+def main(argv=None) -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("out", type=Path)
+    ap.add_argument("--steps", type=int, default=4096, help="total env steps per run")
+    args = ap.parse_args(argv)
+    from runner.compose import compose
+    from runner.run import run
+    for domain, overrides in MATRIX:
+        extra = overrides.split()
+        # HTS-CR's search spends 10 runs: keep it a few seconds
+        steps = args.steps // 2 if "algorithm=hts_cr" in extra else args.steps
+        cfg = compose(f"domain={domain}", *extra, "budget=smoke", f"total_steps={steps}",
+                      "progress_bar=false", "seed=3")
+        out = args.out / domain / "_".join(o.replace("=", "-") for o in extra)
+        run(cfg, out, quiet=True)
+        print(f"{domain:24s} {overrides:34s} curriculum {digest(out / 'curriculum.csv')} "
+              f"eval {digest(out / 'eval.csv')}", flush=True)
+
+
+if __name__ == "__main__":
+    main()
