@@ -95,6 +95,11 @@ def load_run(path: Path) -> pd.DataFrame:
     })[ALL_COLUMNS]
 
 
+def repo_config(group: str, name: str) -> dict:
+    """``conf/<group>/<name>.yaml``, as a plain dict (interpolations unresolved)."""
+    return _repo_node(group, name)
+
+
 def _repo_node(group: str, name: str):
     """``conf/<group>/<name>.yaml`` as a plain dict, interpolations unresolved."""
     path = CONF / group / f"{name}.yaml"

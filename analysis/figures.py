@@ -17,7 +17,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from analysis.collect import load_for_cli  # noqa: E402
+from analysis.collect import load_for_cli, repo_config  # noqa: E402
 from analysis.stats import curves, final_performance, mean_ci  # noqa: E402
 from analysis.tables import TABLES, domain_info, resolve, scale_of  # noqa: E402
 from curriculum.noise import make_noise  # noqa: E402
@@ -120,7 +120,8 @@ def figure5_noise(out: Path, seeds=(0, 1, 2)) -> list[Path]:
                                         ("random", "Random noise")]):
         ax.plot(x, x, "k--", lw=1, label="no noise")
         for s in seeds:
-            ax.plot(x, make_noise(kind, s)(x), lw=1.2, label=f"seed {s}")
+            params = {k: v for k, v in repo_config("noise", kind).items() if k != "kind"}
+            ax.plot(x, make_noise(kind, s, **params)(x), lw=1.2, label=f"seed {s}")
         ax.set(title=title, xlabel="complexity c", ylabel="N(c)", xlim=(0, 1), ylim=(0, 1))
         ax.legend(fontsize=7)
     return _save(fig, out, "figure5_noise")

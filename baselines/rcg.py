@@ -94,8 +94,7 @@ class ProgressReplay(PlainReplay):
     enters with ``R_old = 0`` (it was unsolved before). ``sample`` draws with probability
     proportional to ``1 / rank`` (rank 1 the highest Q)."""
 
-    def __init__(self, key=tuple, keep_low: float = 0.02, keep_high: float = 0.98,
-                 alpha: float = 0.3):
+    def __init__(self, key, keep_low: float, keep_high: float, alpha: float):
         super().__init__(key)
         self.keep_low, self.keep_high, self.alpha = keep_low, keep_high, alpha
         self.score: dict = {}  # key -> [R_old, Q]
@@ -125,24 +124,29 @@ class ProgressReplay(PlainReplay):
 
 
 class ReverseCurriculum:
-    """The RCG loop's state: current starts, seeds, replay, walk length."""
+    """The RCG loop's state: current starts, seeds, replay, walk length. Every parameter
+    is given (their values and sources: ``conf/baseline/rcg.yaml``); ``replay_keep``
+    (low, high) and ``replay_alpha`` are the progress buffer's."""
 
-    def __init__(self, goal: State, walk: Callable, n_states: int = 10_000, n_new: int = 200,
-                 n_old: int = 100, walk_length: int = 50, replay: str = "progress",
-                 low: float = 0.1, high: float = 0.9, min_rollouts: int = 2,
-                 n_replay_seeds: int = 300, key=tuple, seed=None,
-                 max_walk_length: int | None = None):
+    STATE_VERSION = 1
+
+    def __init__(self, goal: State, walk: Callable, *, n_states: int, n_new: int, n_old: int,
+                 walk_length: int, max_walk_length: int, replay: str, low: float,
+                 high: float, min_rollouts: int, n_replay_seeds: int,
+                 replay_keep: tuple[float, float], replay_alpha: float, key=tuple,
+                 seed=None):
         if replay not in ("plain", "progress"):
             raise ValueError(f"replay must be 'plain' or 'progress', got {replay!r}")
         self.walk = walk
         self.n_states, self.n_new, self.n_old = n_states, n_new, n_old
         self.base_walk_length = self.walk_length = walk_length
-        self.max_walk_length = max_walk_length or 16 * walk_length
+        self.max_walk_length = max_walk_length
         self.goal = goal
         self.low, self.high, self.min_rollouts = low, high, min_rollouts
         self.n_replay_seeds = n_replay_seeds
         self.rng = np.random.default_rng(seed)
-        self.replay = ProgressReplay(key) if replay == "progress" else PlainReplay(key)
+        self.replay = (ProgressReplay(key, *replay_keep, replay_alpha) if replay == "progress"
+                       else PlainReplay(key))
         self.iteration = 0
         self.seeds = sample_nearby([goal], walk, n_states, n_new, walk_length, self.rng)
         self.starts = self._new_starts()
@@ -178,11 +182,21 @@ class ReverseCurriculum:
                 "starts": len(self.starts)}
 
     def state_dict(self) -> dict:
-        return {k: v for k, v in self.__dict__.items() if k != "walk"} | {
-            "rng": self.rng.bit_generator.state}
+        """What changes as RCG runs (its parameters come from its config)."""
+        replay = {"items": self.replay.items}
+        if isinstance(self.replay, ProgressReplay):
+            replay["score"] = self.replay.score
+        return {"version": self.STATE_VERSION, "iteration": self.iteration,
+                "seeds": self.seeds, "starts": self.starts, "walk_length": self.walk_length,
+                "replay": replay, "rng": self.rng.bit_generator.state}
 
     def load_state_dict(self, state: dict) -> None:
-        rng = state.pop("rng")
-        self.__dict__.update(state)
-        self.rng = np.random.default_rng()
-        self.rng.bit_generator.state = rng
+        state = dict(state)
+        if "version" not in state:  # written before the state had a version: the
+            state["replay"] = vars(state["replay"])  # whole object, its buffer inside
+        self.iteration, self.seeds = state["iteration"], list(state["seeds"])
+        self.starts, self.walk_length = list(state["starts"]), state["walk_length"]
+        self.replay.items = dict(state["replay"]["items"])
+        if isinstance(self.replay, ProgressReplay):
+            self.replay.score = dict(state["replay"]["score"])
+        self.rng.bit_generator.state = state["rng"]

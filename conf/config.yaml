@@ -16,6 +16,8 @@ total_steps: ${domain.budgets[${budget.name}]}   # env steps over all workers
 eval_every: ${budget.eval_every}                 # env steps between evaluations (null: total/evals)
 eval_episodes: ${oc.select:budget.eval_episodes,${domain.eval.episodes}}
 checkpoint_every: null          # env steps between checkpoints (null: at every evaluation)
+eval_from: null                 # the first evaluation's step (null: step 0); HTS-CR's scores
+                                # evaluate once, at their end
 progress_bar: true
 torch_threads: 1                # small MLPs: one thread per run is faster, and runs side by side scale
 replace: false                  # a run folder holding another config: stop (false), or move it

@@ -22,8 +22,8 @@ from scipy.stats import truncnorm
 from curriculum._check import one_of
 
 NOISE_KINDS = ("none", "local", "global", "random")
-DEFAULTS = {"local": {"n": 40, "sigma": 1.0}, "global": {"n": 4, "sigma": 1.0},
-            "random": {"n": 8}}
+# the parameters each kind takes; their values live in conf/noise/<kind>.yaml
+PARAMS = {"none": (), "local": ("n", "sigma"), "global": ("n", "sigma"), "random": ("n",)}
 
 
 class Noise:
@@ -65,14 +65,15 @@ def _random(rng, n: int):
 
 
 def make_noise(kind: str = "none", seed=None, **params) -> Noise:
-    """Build a noise function of the given kind, with its own seeded generator."""
+    """Build a noise function of the given kind, with its own seeded generator:
+    ``make_noise("local", seed, n=40, sigma=1.0)``, ``make_noise("random", seed, n=8)``
+    (the runs' values, ``conf/noise/<kind>.yaml``)."""
     one_of("noise kind", kind, NOISE_KINDS)
+    if set(params) != set(PARAMS[kind]):
+        raise ValueError(f"noise {kind!r} takes {list(PARAMS[kind])}, got {sorted(params)}")
     if kind == "none":
         return Noise("none")
-    p = {**DEFAULTS[kind], **params}
-    unknown = set(p) - set(DEFAULTS[kind])
-    if unknown:
-        raise ValueError(f"noise {kind!r} takes {sorted(DEFAULTS[kind])}, got {sorted(unknown)}")
+    p = params
     n = int(p["n"])
     if n < (1 if kind != "random" else 2):
         raise ValueError(f"n must be >= {1 if kind != 'random' else 2}, got {n}")

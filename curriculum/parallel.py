@@ -20,7 +20,7 @@ def area_above_diagonal(s: float) -> float:
     return -1.0 / math.expm1(-1.0 / s) - s - 0.5
 
 
-def exponential_slopes(n_workers: int, s_min: float = 0.2, s_max: float = 2.0) -> list[float]:
+def exponential_slopes(n_workers: int, s_min: float, s_max: float) -> list[float]:
     """Slopes of the workers' exponential progressions.
 
     The ends go to two workers; the rest are spaced evenly in ``D(s)``, the area between

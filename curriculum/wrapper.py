@@ -16,6 +16,7 @@ wrapper then asks it for each episode's task and still logs, measures and counts
 
 from __future__ import annotations
 
+import pickle
 from typing import Protocol, runtime_checkable
 
 import gymnasium as gym
@@ -96,6 +97,16 @@ class CurriculumWrapper(gym.Wrapper):
         """``task_source.<method>(*args)``: how a vec env reaches a worker's source
         (``venv.env_method("call_task_source", "set_starts", starts)``)."""
         return getattr(self.task_source, method)(*args)
+
+    def snapshot(self) -> bytes:
+        """This worker mid-episode, env and all (its physics, its episode accumulators,
+        the progression, the generators): :meth:`restore` continues it exactly."""
+        return pickle.dumps(self)
+
+    def restore(self, blob: bytes) -> None:
+        """Become the worker :meth:`snapshot` saved, in place (a vec env keeps holding
+        this object, in its own process too)."""
+        self.__dict__.update(pickle.loads(blob).__dict__)
 
     def state_dict(self) -> dict:
         """Step and episode counters, the progression, and the env's random generator

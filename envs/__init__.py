@@ -44,8 +44,9 @@ def _resolve(path: str):
 def register(name: str, entry_point: str, evaluate: str | None = None) -> None:
     """Add the domain ``name``: ``entry_point`` (``"module:attribute"``) builds its env
     from keyword arguments; ``evaluate`` (``"module:function"``, called as
-    ``evaluate(policy, episodes, seed, task, **env_kwargs)``) is its metric, or None for
-    the success rate (``info["is_success"]``) on the task given. A domain config names
+    ``evaluate(policy, episodes, seed, **env_kwargs)``) is its metric, or None for the
+    success rate (``info["is_success"]``) of the env on its own task, which, as for
+    the built-in domains, is the target task. A domain config names
     them as ``entry_point`` and ``evaluate``; the runner registers it from there. Adding
     the same domain again is a no-op; another entry point under a known name fails."""
     entry = (str(entry_point), None if evaluate is None else str(evaluate))
@@ -74,28 +75,28 @@ def make(name: str, **overrides):
     return getattr(importlib.import_module(module), cls)(**{**fixed, **overrides})
 
 
-def success_rate(env, policy, episodes: int, seed: int = 0, task=None) -> dict:
-    """The share of ``episodes`` of ``policy`` on ``task`` that end in success."""
+def success_rate(env, policy, episodes: int, seed: int = 0) -> dict:
+    """The share of ``episodes`` of ``policy`` on the env's task that end in success."""
     from envs._task import rollout
-    if task:
-        env.unwrapped.set_task(task)
     wins = [float(rollout(env, policy, seed + k)["success"]) for k in range(episodes)]
     rate = sum(wins) / episodes
     return {"metric": rate, "success": rate, "episodes": episodes}
 
 
-def evaluate(name: str, policy, episodes: int, seed: int = 0, task=None, **overrides) -> dict:
-    """The paper's metric for ``name``: ``policy`` maps one observation to one action.
+def evaluate(name: str, policy, episodes: int, seed: int = 0, **overrides) -> dict:
+    """The paper's metric for ``name`` on its target task, by the domain's own protocol
+    (from the grid world's designated start, from uniform starts in the mazes, HFO's and
+    predator-prey's target task): ``policy`` maps one observation to one action.
     Returns ``{"metric": float, "episodes": n, ...}``; deterministic for a given seed."""
     _check_name(name)
     if name in _ADDED:
         fn = _ADDED[name][1]
         if fn is None:
-            return success_rate(make(name, **overrides), policy, episodes, seed, task)
-        return _resolve(fn)(policy, episodes=episodes, seed=seed, task=task, **overrides)
+            return success_rate(make(name, **overrides), policy, episodes, seed)
+        return _resolve(fn)(policy, episodes=episodes, seed=seed, **overrides)
     module, _, fixed = DOMAINS[name]
     fn = importlib.import_module(module).evaluate
-    return fn(policy, episodes=episodes, seed=seed, task=task, **{**fixed, **overrides})
+    return fn(policy, episodes=episodes, seed=seed, **{**fixed, **overrides})
 
 
 def supports(name: str, protocol, **overrides) -> bool:

@@ -52,6 +52,8 @@ class AntMaze(StartStates, gym.Env):
 
     def __init__(self, layout=U_MAZE, max_steps: int = 2000, success_radius: float = 1.0,
                  render_mode=None, **kwargs):
+        self._init = {"layout": layout, "max_steps": max_steps,
+                      "success_radius": success_radius, "render_mode": render_mode, **kwargs}
         self.layout = Layout(layout, cell_size=4.0)
         maze_map = [[1 if ch == "1" else ("g" if ch == "g" else 0) for ch in row]
                     for row in self.layout.rows]
@@ -102,6 +104,26 @@ class AntMaze(StartStates, gym.Env):
         ant.data.qvel[:] = 0.0
         mujoco.mj_forward(ant.model, ant.data)
 
+    # -- pickling mid-episode (an exact resume) -------------------------------------
+    # gymnasium-robotics' envs pickle through EzPickle, which rebuilds a fresh env from
+    # the constructor's arguments and loses the episode: rebuild it the same way, then
+    # copy the physics (MjData, warm start included), the goal and the generators back.
+    def __getstate__(self) -> dict:
+        core, ant = self.core, self.core.ant_env
+        return {"init": self._init,
+                "own": {k: v for k, v in self.__dict__.items() if k != "core"},
+                "data": ant.data, "goal": core.goal, "reset_pos": core.reset_pos,
+                "rngs": (core._np_random, ant._np_random)}
+
+    def __setstate__(self, state: dict) -> None:
+        import mujoco
+        self.__init__(**state["init"])
+        self.__dict__.update(state["own"])
+        core, ant = self.core, self.core.ant_env
+        mujoco.mj_copyData(ant.data, ant.model, state["data"])
+        core.goal, core.reset_pos = state["goal"], state["reset_pos"]
+        core._np_random, ant._np_random = state["rngs"]
+
     def render(self):
         return self.core.render()
 
@@ -109,6 +131,6 @@ class AntMaze(StartStates, gym.Env):
         self.core.close()
 
 
-def evaluate(policy, episodes: int = 10, seed: int = 0, task=None, **env_kwargs) -> dict:
+def evaluate(policy, episodes: int = 10, seed: int = 0, **env_kwargs) -> dict:
     from envs.maze import evaluate_maze
     return evaluate_maze(AntMaze(**env_kwargs), policy, episodes, seed)

@@ -173,7 +173,7 @@ class GridWorldMaze(gym.Env):
         return "\n".join("".join(row) for row in g)
 
 
-def evaluate(policy, episodes: int = 1, seed: int = 0, task=None, **env_kwargs) -> dict:
+def evaluate(policy, episodes: int = 1, seed: int = 0, **env_kwargs) -> dict:
     """Success and return from the designated start; the paper's tables report the
     probability of solving the maze, so ``metric`` is the success rate."""
     env = GridWorldMaze(**env_kwargs)

@@ -43,8 +43,9 @@ import numpy as np
 from gymnasium import spaces
 
 from envs._task import rollout
-from envs.hfo_task import (ACTIONS, DEFAULT_TASK, DRIBBLE, GO_TO_BALL, MOVE,  # noqa: F401
-                           N_ACTIONS, N_FEATURES, PASS, SHOOT, update_task)
+from envs.hfo_task import (ACTIONS, DEFAULT_TASK, DRIBBLE, GO_TO_BALL,  # noqa: F401
+                           MAX_CYCLES, MOVE, N_ACTIONS, N_FEATURES, PASS, SHOOT,
+                           UNTOUCHED_CYCLES, update_task)
 
 LENGTH, HALF_WIDTH, GOAL_HALF = 52.5, 34.0, 7.01
 MAX_DIST = math.hypot(LENGTH, 2 * HALF_WIDTH)
@@ -53,7 +54,6 @@ PLAYER = {"decay": 0.4, "speed_max": 1.05, "accel_max": 1.0, "size": 0.3, "rand"
 DASH_POWER_RATE, KICK_POWER_RATE, KICKABLE_MARGIN = 0.006, 0.027, 0.7
 KICKABLE = PLAYER["size"] + BALL["size"] + KICKABLE_MARGIN  # 1.085 m
 STAMINA_MAX, STAMINA_INC = 8000.0, 45.0
-MAX_CYCLES, UNTOUCHED_CYCLES = 500, 100
 IN_GAME, GOAL, CAPTURED_BY_DEFENSE, OUT_OF_BOUNDS, OUT_OF_TIME = (
     "IN_GAME", "GOAL", "CAPTURED_BY_DEFENSE", "OUT_OF_BOUNDS", "OUT_OF_TIME")
 OFFSETS = [(1, 1), (1, -1), (-1, 1), (-1, -1), (0, 2), (0, -2), (2, 2), (2, -2), (-2, 2), (-2, -2)]
@@ -349,11 +349,9 @@ class HFO(gym.Env):
         return np.clip(np.array(f, np.float32), -1.0, 1.0)
 
 
-def evaluate(policy, episodes: int = 100, seed: int = 0, task=None, **env_kwargs) -> dict:
+def evaluate(policy, episodes: int = 100, seed: int = 0, **env_kwargs) -> dict:
     """The goal probability on the target task."""
-    env = make(**env_kwargs)
-    if task:
-        env.set_task(task)
+    env = make(**env_kwargs)  # on its own task, HFO's default trial: the target
     goals = [float(rollout(env, policy, seed + k)["success"]) for k in range(episodes)]
     return {"metric": float(np.mean(goals)), "goal": float(np.mean(goals)), "episodes": episodes}
 

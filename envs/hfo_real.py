@@ -19,15 +19,17 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
-from envs.hfo_task import DEFAULT_TASK, N_ACTIONS, N_FEATURES, update_task
+from envs.hfo_task import (DEFAULT_TASK, MAX_CYCLES, N_ACTIONS, N_FEATURES,
+                           UNTOUCHED_CYCLES, update_task)
 
 INSTALL_HINT = ("build LARG/HFO (its README: cmake, make, make install; it builds "
                 "rcssserver and librcsc) and `pip install .` in its folder for hfo_py, then "
                 "pass hfo_binary=<HFO>/bin/HFO or put it on PATH")
 
 
-def server_args(task: dict, port: int = 6000, seed: int = 0, frames_per_trial: int = 500,
-                untouched_time: int = 100) -> list[str]:
+def server_args(task: dict, port: int = 6000, seed: int = 0,
+                frames_per_trial: int = MAX_CYCLES,
+                untouched_time: int = UNTOUCHED_CYCLES) -> list[str]:
     """HFO's command-line flags for a task of the builtin backend's form."""
     (x_min, x_max), (y_min, y_max) = task["ball_x"], task["ball_y"]
     return ["--headless", "--fullstate", "--no-logging",

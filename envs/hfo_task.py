@@ -8,6 +8,8 @@ from __future__ import annotations
 from envs._task import check_task
 
 N_FEATURES, N_ACTIONS = 24, 5
+# a trial ends after this many cycles, or when the ball is untouched this long
+MAX_CYCLES, UNTOUCHED_CYCLES = 500, 100
 SHOOT, PASS, DRIBBLE, MOVE, GO_TO_BALL = range(N_ACTIONS)
 ACTIONS = ("SHOOT", "PASS", "DRIBBLE", "MOVE", "GO_TO_BALL")
 # HFO's own defaults: the ball anywhere in the first fifth of the half, across 80% of

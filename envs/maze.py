@@ -364,5 +364,5 @@ def evaluate_maze(env, policy, episodes: int = 30, seed: int = 0) -> dict:
             "episodes": episodes}
 
 
-def evaluate(policy, episodes: int = 30, seed: int = 0, task=None, **env_kwargs) -> dict:
+def evaluate(policy, episodes: int = 30, seed: int = 0, **env_kwargs) -> dict:
     return evaluate_maze(MujocoMaze(**env_kwargs), policy, episodes, seed)

@@ -111,11 +111,9 @@ class PredatorPrey(gym.Env):
             "caught": caught, "health": self.health}
 
 
-def evaluate(policy, episodes: int = 10, seed: int = 0, task=None, **env_kwargs) -> dict:
+def evaluate(policy, episodes: int = 10, seed: int = 0, **env_kwargs) -> dict:
     """Survival time (episode length) on the target task."""
-    env = PredatorPrey(**env_kwargs)
-    if task:
-        env.set_task(task)
+    env = PredatorPrey(**env_kwargs)  # on its own task, the target
     lengths = [rollout(env, policy, seed + k)["length"] for k in range(episodes)]
     return {"metric": float(np.mean(lengths)), "survival": float(np.mean(lengths)),
             "episodes": episodes}

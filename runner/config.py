@@ -90,8 +90,14 @@ def validate(cfg: DictConfig) -> None:
 
 # keys (and the keys under them) that change nothing a run computes: a folder trained
 # with other values, or before they existed, resumes and is skipped as the same run
-DISPLAY_KEYS = ("progress_bar", "torch_threads", "replace", "domain.table", "progression.title",
-                "baseline.title")
+DISPLAY_KEYS = ("progress_bar", "torch_threads", "replace", "domain.table", "domain.bench",
+                "progression.title", "baseline.title")
+
+
+# keys added to the schema after runs were made, with the value those runs used: a saved
+# config.yaml without the key is the same run as a request holding this value
+ADDED_KEYS = {"eval_from": None, "baseline.replay_keep_low": 0.02,
+              "baseline.replay_keep_high": 0.98, "baseline.replay_alpha": 0.3}
 
 
 def is_display_key(key: str) -> bool:
@@ -116,6 +122,8 @@ def config_changes(saved: dict, requested: dict) -> list[str]:
     changed = []
     for k in sorted(set(a) | set(b)):
         old, new = a.get(k, "<absent>"), b.get(k, "<absent>")
+        if k in ADDED_KEYS and old == "<absent>" and new == ADDED_KEYS[k]:
+            continue
         if not is_display_key(k) and old != new:
             changed.append(f"{k}: {old!r} -> {new!r}")
     return changed
@@ -134,7 +142,7 @@ def rollout_steps(cfg: DictConfig) -> int:
 
 def eval_interval(cfg: DictConfig, total_steps: int) -> int:
     """``eval_every``, or the budget's number of evaluations spread over the run."""
-    return int(cfg.eval_every or max(1, total_steps // int(cfg.budget.get("evals", 20))))
+    return int(cfg.eval_every or max(1, total_steps // int(cfg.budget.evals)))
 
 
 def seeds(seed: int, workers: int) -> dict:

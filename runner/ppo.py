@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import functools
 import pickle
+import random
 import shutil
 from pathlib import Path
 
@@ -24,6 +25,10 @@ from curriculum.wrapper import CurriculumWrapper
 from runner.config import eval_interval, noise_for, ppo_settings, seeds, worker_progressions
 from runner.io import CsvLog, write_atomic
 
+# 2: every worker pickled mid-episode with PPO's last observations, taken after the
+# update (an exact resume); 1 (read still): progressions and counters only, the
+# episodes in flight restarted
+CHECKPOINT_VERSION = 2
 CURRICULUM_FIELDS = ["step", "worker", "episode", "worker_step", "complexity",
                      "mapped_complexity", "performance", "return", "length"]
 
@@ -55,8 +60,10 @@ def worker_factories(cfg: DictConfig):
             for prog, s in zip(worker_progressions(cfg), env_seeds)]
 
 
-def build_venv(cfg: DictConfig, fns):
-    from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv
+def build_venv(cfg: DictConfig, fns, normalize_from: Path | None = None):
+    """The workers' vec env, with reward normalisation when configured: fresh, or its
+    statistics loaded from ``normalize_from`` (a checkpoint's ``VecNormalize.save``)."""
+    from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv, VecNormalize
     if cfg.vec_env == "subproc":
         import multiprocessing
         # Inside a joblib (loky) job the default start method is 'loky', which
@@ -66,7 +73,8 @@ def build_venv(cfg: DictConfig, fns):
     else:
         venv = DummyVecEnv(fns)
     if cfg.algo.normalize_reward:
-        from stable_baselines3.common.vec_env import VecNormalize
+        if normalize_from is not None and normalize_from.exists():
+            return VecNormalize.load(str(normalize_from), venv)
         venv = VecNormalize(venv, norm_obs=False, norm_reward=True, gamma=cfg.algo.gamma)
     return venv
 
@@ -94,7 +102,6 @@ class Evaluator:
         self.deterministic = bool(cfg.domain.eval.deterministic)
         self.seed = seeds(cfg.seed, cfg.workers)["eval"]
         self.env_kwargs = OmegaConf.to_container(cfg.domain.env, resolve=True)
-        self.task = Mapping.from_config(cfg.domain.mapping)(1.0)
 
     def __call__(self, model) -> dict:
         import torch
@@ -105,7 +112,7 @@ class Evaluator:
                          .generate_state(1)[0])
         with torch.random.fork_rng(devices=[]):
             torch.manual_seed(torch_seed)
-            return envs.evaluate(self.domain, policy, self.episodes, self.seed, self.task,
+            return envs.evaluate(self.domain, policy, self.episodes, self.seed,
                                  **self.env_kwargs)
 
 
@@ -136,6 +143,10 @@ def _callback_class():
             self.run.bar.update(self.num_timesteps - self.run.bar.n)
             return True
 
+        def _on_rollout_start(self) -> None:
+            # PPO has trained on the last rollout: a checkpoint here loses nothing
+            self.run.before_rollout(self.model)
+
         def _on_rollout_end(self) -> None:
             self.run.curriculum_log.append(self.rows)
             self.rows = []
@@ -156,7 +167,7 @@ class Run:
         self.out = Path(out_dir)
         self.eval_every = eval_interval(cfg, int(cfg.total_steps))
         self.ckpt_every = int(cfg.checkpoint_every or self.eval_every)
-        self.next_eval = int(cfg.get("eval_from") or 0)
+        self.next_eval = int(cfg.eval_from or 0)
         self.next_ckpt = self.ckpt_every
         self.last_eval: dict | None = None
         self.evaluate = Evaluator(cfg)
@@ -177,16 +188,26 @@ class Run:
         tmp = ckpt / f".{name}.tmp"
         shutil.rmtree(tmp, ignore_errors=True)
         tmp.mkdir()
+        from stable_baselines3.common.vec_env import VecNormalize
         model.save(tmp / "model.zip")
-        if hasattr(self.venv, "ret_rms"):  # VecNormalize: its running statistics
-            with open(tmp / "reward_norm.pkl", "wb") as f:
-                pickle.dump({"ret_rms": self.venv.ret_rms, "returns": self.venv.returns}, f)
-        state = {"num_timesteps": model.num_timesteps,
-                 "workers": self.venv.env_method("state_dict"),
+        normalize = isinstance(self.venv, VecNormalize)
+        if normalize:  # its statistics; its per-worker returns are in flight (below)
+            self.venv.save(str(tmp / "vecnormalize.pkl"))
+        state = {"version": CHECKPOINT_VERSION, "num_timesteps": model.num_timesteps,
+                 # the episodes in flight: every worker whole, and what PPO holds of them
+                 "snapshots": self.venv.env_method("snapshot"),
+                 "last_obs": model._last_obs,
+                 "last_episode_starts": model._last_episode_starts,
+                 "last_original_obs": getattr(model, "_last_original_obs", None),
+                 "normalize_returns": self.venv.returns if normalize else None,
+                 "ep_info_buffer": model.ep_info_buffer,
+                 "ep_success_buffer": model.ep_success_buffer,
+                 "episode_num": model._episode_num,
                  "rows": {"curriculum": self.curriculum_log.rows, "eval": self.eval_log.rows},
                  "next_eval": self.next_eval, "last_eval": self.last_eval,
                  "plugin": self.plugin.state_dict() if self.plugin else None,
-                 "torch_rng": torch.get_rng_state(), "numpy_rng": np.random.get_state()}
+                 "torch_rng": torch.get_rng_state(), "numpy_rng": np.random.get_state(),
+                 "python_rng": random.getstate()}
         with open(tmp / "state.pkl", "wb") as f:
             pickle.dump(state, f)
         final = ckpt / name
@@ -196,6 +217,30 @@ class Run:
         for old in ckpt.glob("step_*"):
             if old.name != name:
                 shutil.rmtree(old, ignore_errors=True)
+
+    def _restore_in_flight(self, model, path: Path, state: dict) -> None:
+        """The workers and PPO's view of them as the checkpoint left them, so training
+        continues as if never stopped. A version-1 checkpoint restores the progressions
+        and counters only; its episodes in flight restart from a reset."""
+        if state.get("version", 1) >= 2:
+            for i, blob in enumerate(state["snapshots"]):
+                self.venv.env_method("restore", blob, indices=[i])
+            model._last_obs = state["last_obs"]
+            model._last_episode_starts = state["last_episode_starts"]
+            if state["last_original_obs"] is not None:
+                model._last_original_obs = state["last_original_obs"]
+            if state["normalize_returns"] is not None:
+                self.venv.returns = state["normalize_returns"]
+            model.ep_info_buffer = state["ep_info_buffer"]
+            model.ep_success_buffer = state["ep_success_buffer"]
+            model._episode_num = state["episode_num"]
+            return
+        if (path / "reward_norm.pkl").exists():
+            with open(path / "reward_norm.pkl", "rb") as f:
+                norm = pickle.load(f)
+            self.venv.ret_rms, self.venv.returns = norm["ret_rms"], norm["returns"]
+        for i, w in enumerate(state["workers"]):
+            self.venv.env_method("load_state_dict", w, indices=[i])
 
     def load_checkpoint(self):
         latest = self.out / "ckpt" / "latest"
@@ -222,6 +267,8 @@ class Run:
     def after_rollout(self, model) -> None:
         if model.num_timesteps >= self.next_eval:
             self.run_eval(model)
+
+    def before_rollout(self, model) -> None:
         if model.num_timesteps >= self.next_ckpt:
             self.save_checkpoint(model)
             self.next_ckpt = model.num_timesteps + self.ckpt_every
@@ -237,9 +284,10 @@ class Run:
         cfg = self.cfg
         total = int(cfg.total_steps)
         torch.set_num_threads(int(cfg.torch_threads))
-        self.venv = build_venv(cfg, self.plugin.factories() if self.plugin
-                               else worker_factories(cfg))
         resumed = self.load_checkpoint()
+        self.venv = build_venv(cfg, self.plugin.factories() if self.plugin
+                               else worker_factories(cfg),
+                               resumed[0] / "vecnormalize.pkl" if resumed else None)
         if (self.out / "progress.csv").exists():  # SB3 rewrites it: keep the old segment
             k = len(list(self.out.glob("progress.*.csv")))
             (self.out / "progress.csv").rename(self.out / f"progress.{k}.csv")
@@ -247,12 +295,7 @@ class Run:
         if resumed:
             path, state = resumed
             model = PPO.load(path / "model.zip", env=self.venv, device="cpu")
-            if (path / "reward_norm.pkl").exists():
-                with open(path / "reward_norm.pkl", "rb") as f:
-                    norm = pickle.load(f)
-                self.venv.ret_rms, self.venv.returns = norm["ret_rms"], norm["returns"]
-            for i, w in enumerate(state["workers"]):
-                self.venv.env_method("load_state_dict", w, indices=[i])
+            self._restore_in_flight(model, path, state)
             self.curriculum_log.open(keep_rows=state["rows"]["curriculum"])
             if self.eval_log.path.exists():
                 self.eval_log.open(keep_rows=state["rows"]["eval"])
@@ -263,6 +306,8 @@ class Run:
             self.next_ckpt = model.num_timesteps + self.ckpt_every
             torch.set_rng_state(state["torch_rng"])
             np.random.set_state(state["numpy_rng"])
+            if "python_rng" in state:
+                random.setstate(state["python_rng"])
         else:
             set_random_seed(seeds(cfg.seed, cfg.workers)["torch"])
             model = PPO("MlpPolicy", self.venv, device="cpu", verbose=0, **ppo_kwargs(cfg))

@@ -161,6 +161,8 @@ class RCGPlugin:
             n_new=self.plan["n_new"], n_old=self.plan["n_old"], walk_length=int(b.walk_length),
             replay=b.replay, low=float(b.low), high=float(b.high),
             min_rollouts=int(b.min_rollouts), n_replay_seeds=int(b.n_replay_seeds),
+            replay_keep=(float(b.replay_keep_low), float(b.replay_keep_high)),
+            replay_alpha=float(b.replay_alpha),
             key=functools.partial(_round_key, tol=tol), seed=algo_seed,
             max_walk_length=int(b.max_walk_length))
         self.every = self.plan["rollouts_per_iteration"]

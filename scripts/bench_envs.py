@@ -14,15 +14,11 @@ import numpy as np
 
 import envs
 
-# domain -> (steps per run, target steps/s on a 2-core laptop)
-PLAN = {
-    "gridworld": (50_000, 50_000),
-    "predator_prey": (50_000, 50_000),
-    "point_maze": (30_000, 20_000),
-    "directional_point_maze": (30_000, 20_000),
-    "ant_maze": (5_000, 2_000),
-    "hfo": (30_000, 20_000),
-}
+
+def plan(name: str) -> tuple[int, int]:
+    """Steps per run and the target steps/s, from the domain's ``bench`` entry."""
+    b = envs.domain_config(name).bench
+    return int(b.steps), int(b.target)
 
 
 def random_actions(space, n, rng):
@@ -52,11 +48,11 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeats", type=int, default=5)
     ap.add_argument("--scale", type=float, default=1.0, help="multiply the steps per run")
-    ap.add_argument("--domains", nargs="*", default=list(PLAN))
+    ap.add_argument("--domains", nargs="*", default=list(envs.BUILT_IN))
     args = ap.parse_args(argv)
     print(f"{'domain':<24}{'steps/s (median)':>18}{'target':>10}  ok")
     for name in args.domains:
-        steps, target = PLAN[name]
+        steps, target = plan(name)
         rate = bench(name, max(100, int(steps * args.scale)), args.repeats)
         print(f"{name:<24}{rate:>18,.0f}{target:>10,}  {'yes' if rate >= target else 'NO'}")
 

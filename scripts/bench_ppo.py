@@ -1,8 +1,9 @@
 """PPO training throughput with and without the curriculum wrapper, in one process,
 alternating the two so machine noise hits both alike; prints the median steps/s of each
-and their ratio (target: the wrapper costs at most 3%). Both train on the target task
-(the wrapper holds the constant progression), so the episodes are the same and only the
-wrapper's own work differs.
+and their ratio (target: the wrapper costs at most 3%). Both run the PPO the runs use
+(``runner.ppo.ppo_kwargs``, the domain's workers and reward normalisation, built by
+``runner.ppo.build_venv``) on the target task (the wrapper holds the target-only
+progression), so the episodes are the same and only the wrapper's own work differs.
 
     python scripts/bench_ppo.py [--steps 20480] [--repeats 3]
 """
@@ -17,11 +18,10 @@ import time
 import torch
 from stable_baselines3 import PPO
 from stable_baselines3.common.monitor import Monitor
-from stable_baselines3.common.vec_env import DummyVecEnv
 
 import envs
-from omegaconf import OmegaConf
-from runner.ppo import make_worker
+from runner.compose import compose
+from runner.ppo import build_venv, ppo_kwargs, worker_factories
 
 torch.set_num_threads(1)
 
@@ -33,16 +33,9 @@ def bare(domain: str, seed: int):
     return env
 
 
-def wrapped(domain: str, seed: int):
-    d = envs.domain_config(domain)
-    return make_worker(domain, {}, {"kind": "none"}, OmegaConf.to_container(d.mapping),
-                       d.performance, None, seed)
-
-
-def rate(factory, domain: str, workers: int, steps: int) -> float:
-    venv = DummyVecEnv([functools.partial(factory, domain, i) for i in range(workers)])
-    model = PPO("MlpPolicy", venv, n_steps=256, batch_size=256, n_epochs=4, device="cpu",
-                seed=0, verbose=0)
+def rate(cfg, fns, steps: int) -> float:
+    venv = build_venv(cfg, fns)
+    model = PPO("MlpPolicy", venv, device="cpu", seed=0, verbose=0, **ppo_kwargs(cfg))
     t0 = time.perf_counter()
     model.learn(steps)
     out = model.num_timesteps / (time.perf_counter() - t0)
@@ -58,11 +51,12 @@ def main(argv=None):
     args = ap.parse_args(argv)
     print(f"{'domain':<14}{'bare steps/s':>14}{'wrapped steps/s':>17}{'ratio':>8}")
     for domain in args.domains:
-        workers = int(envs.domain_config(domain).workers)
+        cfg = compose(f"domain={domain}", "algorithm=target")
+        bare_fns = [functools.partial(bare, domain, i) for i in range(cfg.workers)]
         runs = {"bare": [], "wrapped": []}
         for _ in range(args.repeats):
-            runs["bare"].append(rate(bare, domain, workers, args.steps))
-            runs["wrapped"].append(rate(wrapped, domain, workers, args.steps))
+            runs["bare"].append(rate(cfg, bare_fns, args.steps))
+            runs["wrapped"].append(rate(cfg, worker_factories(cfg), args.steps))
         b, w = (statistics.median(runs[k]) for k in ("bare", "wrapped"))
         print(f"{domain:<14}{b:>14,.0f}{w:>17,.0f}{w / b:>8.3f}")
 

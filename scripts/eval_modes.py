@@ -17,7 +17,6 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 import envs  # noqa: E402
-from curriculum.mapping import Mapping  # noqa: E402
 
 
 def model_path(run: Path) -> Path:
@@ -41,7 +40,6 @@ def main(argv=None) -> dict:
     cfg = OmegaConf.load(args.run / "config.yaml")
     path = model_path(args.run)
     model = PPO.load(path, device="cpu")
-    task = Mapping.from_config(cfg.domain.mapping)(1.0)
     episodes = args.episodes or int(cfg.eval_episodes)
     env_kwargs = OmegaConf.to_container(cfg.domain.env, resolve=True)
     out = {}
@@ -52,7 +50,7 @@ def main(argv=None) -> dict:
             torch.manual_seed(1000 + k)
             values.append(envs.evaluate(
                 cfg.domain.name, lambda obs: model.predict(obs, deterministic=det)[0],
-                episodes, 1000 + k, task, **env_kwargs)["metric"])
+                episodes, 1000 + k, **env_kwargs)["metric"])
         out[det] = np.array(values)
         print(f"  {'greedy    ' if det else 'stochastic'}: {' '.join(f'{v:.3f}' for v in values)}"
               f"  (mean {np.mean(values):.3f}, sd {np.std(values):.3f})")

@@ -62,7 +62,7 @@ def measure(domain: str, agent: str = "still", episodes: int = 100, seed: int = 
 
 def main(argv=None) -> dict:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--domains", nargs="+", default=list(envs.DOMAINS))
+    ap.add_argument("--domains", nargs="+", default=list(envs.BUILT_IN))
     ap.add_argument("--episodes", type=int, default=100,
                     help="episodes per measurement (1 where no-action episodes are exact)")
     args = ap.parse_args(argv)

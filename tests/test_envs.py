@@ -186,3 +186,14 @@ def test_predator_prey_task_sets_food_and_freeze():
     assert info["n_food"] == 36 and env.food.sum() == 36 and env.freeze == 20
     obs = env._obs()
     assert obs.shape == (3, 11, 11) and obs[0].sum() == 1 and obs[1].sum() == 1
+
+
+@pytest.mark.parametrize("domain", ["predator_prey", "hfo"])
+def test_an_envs_own_task_is_its_mappings_target(domain):
+    """The env starts on its target task, the one its config maps c = 1 to: the two
+    stay one task (the env's default is the domain's fact, the YAML its mapping)."""
+    env = envs.make(domain).unwrapped
+    target = {k: list(v) if isinstance(v, (tuple, list)) else v
+              for k, v in envs.domain_mapping(domain)(1.0).items()}
+    own = {k: list(v) if isinstance(v, (tuple, list)) else v for k, v in env._task.items()}
+    assert own == target

@@ -3,6 +3,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from analysis.collect import repo_config
 from curriculum.mapping import Interpolate, Mapping, Switch
 from curriculum.noise import make_noise
 from curriculum.parallel import (area_above_diagonal, exponential_slopes,
@@ -38,11 +39,17 @@ def test_mapping_from_config():
         Mapping.from_config({"freeze": {"easy": 20}})
 
 
+def run_noise(kind, seed):
+    """The noise a run builds: its kind's parameters from conf/noise/<kind>.yaml."""
+    params = {k: v for k, v in repo_config("noise", kind).items() if k != "kind"}
+    return make_noise(kind, seed, **params)
+
+
 @pytest.mark.parametrize("kind", ["none", "local", "global", "random"])
 @settings(max_examples=30, deadline=None)
 @given(seed=st.integers(0, 2**31))
 def test_noise_constraints(kind, seed):
-    n = make_noise(kind, seed)
+    n = run_noise(kind, seed)
     assert n(0.0) == 0.0 and n(1.0) == 1.0
     x = np.linspace(0, 1, 501)
     y = n(x)
@@ -53,22 +60,27 @@ def test_noise_constraints(kind, seed):
 
 def test_noise_is_seeded_and_kinds_differ():
     x = np.linspace(0, 1, 101)
-    assert np.array_equal(make_noise("local", 3)(x), make_noise("local", 3)(x))
-    assert not np.array_equal(make_noise("local", 3)(x), make_noise("local", 4)(x))
+    assert np.array_equal(run_noise("local", 3)(x), run_noise("local", 3)(x))
+    assert not np.array_equal(run_noise("local", 3)(x), run_noise("local", 4)(x))
     # global departs further from the diagonal than local, on average over seeds
-    dev = {k: np.mean([np.abs(make_noise(k, s)(x) - x).max() for s in range(30)])
+    dev = {k: np.mean([np.abs(run_noise(k, s)(x) - x).max() for s in range(30)])
            for k in ("local", "global")}
     assert dev["global"] > dev["local"]
 
 
-def test_noise_bad_kind():
-    with pytest.raises(ValueError, match="noise kind"):
+def test_noise_bad_kind_and_parameters():
+    with pytest.raises(ValueError) as e:
         make_noise("pink")
+    assert str(e.value) == ("noise kind must be one of ['global', 'local', 'none', "
+                            "'random'], got 'pink'")
+    with pytest.raises(ValueError) as e:
+        make_noise("local", 0, n=40)
+    assert str(e.value) == "noise 'local' takes ['n', 'sigma'], got ['n']"
 
 
 def test_exponential_slopes_match_spec():
-    assert exponential_slopes(1) == [1.0]
-    s = exponential_slopes(4)
+    assert exponential_slopes(1, 0.2, 2.0) == [1.0]
+    s = exponential_slopes(4, 0.2, 2.0)
     assert s == pytest.approx([0.200, 0.335, 0.615, 2.000], abs=1e-3)
     areas = [area_above_diagonal(v) for v in s]
     assert np.allclose(np.diff(areas), np.diff(areas)[0])
@@ -93,7 +105,7 @@ def test_friction_intervals():
 
 
 @pytest.mark.parametrize("call, word", [
-    (lambda: exponential_slopes(0), "n_workers"),
+    (lambda: exponential_slopes(0, 0.2, 2.0), "n_workers"),
     (lambda: friction_intervals(0, 10), "n_workers"),
     (lambda: friction_intervals(4, 10, ratio=0.5), "ratio"),
     (lambda: friction_intervals(4, 0), "min_interval"),

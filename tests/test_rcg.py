@@ -8,7 +8,7 @@ import pytest
 from baselines.rcg import (PlainReplay, ProgressReplay, ReverseCurriculum, sample_nearby,
                            select_good, success_rates)
 from runner import NotApplicable
-from envs import DOMAINS
+from envs import BUILT_IN as DOMAINS
 from runner.config import validate
 from runner.hts_cr import Split, plan
 from runner.rcg import Walker, iteration_plan
@@ -51,7 +51,7 @@ def test_filter_keeps_exactly_the_intermediate_starts():
 
 
 def test_progress_buffer_ranks_by_learning_progress():
-    buf = ProgressReplay()
+    buf = ProgressReplay(tuple, keep_low=0.02, keep_high=0.98, alpha=0.3)
     buf.add([], {(0,): 0.2, (1,): 0.5, (2,): 0.99, (3,): 0.01})
     assert set(buf.items) == {(0,), (1,)}  # outside [0.02, 0.98] is not kept
     assert buf.score[(1,)] == pytest.approx([0.5, 0.3 * 0.5])
@@ -76,7 +76,9 @@ def test_plain_buffer_skips_near_duplicates():
 def test_fallbacks_when_no_start_is_good():
     walker = Walker("gridworld", {})
     rcg = ReverseCurriculum(walker.env.goal_state(), walker, n_states=500, n_new=50,
-                            n_old=10, replay="plain", seed=0)
+                            n_old=10, walk_length=50, max_walk_length=800, replay="plain",
+                            low=0.1, high=0.9, min_rollouts=2, n_replay_seeds=300,
+                            replay_keep=(0.02, 0.98), replay_alpha=0.3, seed=0)
     assert len(sample_nearby([(0, 1)], walker, 30, 5, 10**6, np.random.default_rng(0))) == 5
     starts = rcg.starts
     stats = rcg.iterate({s: [1, 1] for s in starts})  # all too easy: walk on from them
@@ -93,6 +95,17 @@ def test_fallbacks_when_no_start_is_good():
     assert stats["fallback"] == "goal" and rcg.seeds == [walker.env.goal_state()]
     stats = rcg.iterate({(0, 1): [1, 0], (1, 0): [1, 1]})
     assert stats["fallback"] == "good" and rcg.seeds == [(0, 1)] and rcg.walk_length == 50
+    # its state is explicit and versioned, and continues it exactly
+    state = rcg.state_dict()
+    assert set(state) == {"version", "iteration", "seeds", "starts", "walk_length", "replay",
+                          "rng"}
+    twin = ReverseCurriculum(walker.env.goal_state(), walker, n_states=500, n_new=50,
+                             n_old=10, walk_length=50, max_walk_length=800, replay="plain",
+                             low=0.1, high=0.9, min_rollouts=2, n_replay_seeds=300,
+                             replay_keep=(0.02, 0.98), replay_alpha=0.3, seed=1)
+    twin.load_state_dict(state)
+    results = {s: [1, 0] for s in rcg.starts[:5]}
+    assert twin.iterate(results) == rcg.iterate(results) and twin.starts == rcg.starts
 
 
 @pytest.mark.parametrize("domain", ["predator_prey", "hfo"])

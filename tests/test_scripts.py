@@ -4,7 +4,7 @@ import sys
 import pytest
 
 import envs
-from envs import DOMAINS
+from envs import BUILT_IN as DOMAINS
 
 
 def test_plot_progressions_writes_figure(tmp_path, monkeypatch):
@@ -62,3 +62,13 @@ def test_configured_initial_performance_matches_a_fresh_no_action_measurement(do
     assert abs(m - cfg.initial_performance) <= tolerance
     if domain not in EXACT:
         assert hw < tolerance
+
+
+def test_bench_ppo_runs_the_runs_ppo(capsys):
+    sys.path.insert(0, "scripts")
+    import bench_ppo
+    bench_ppo.main(["--steps", "1024", "--repeats", "1", "--domains", "gridworld"])
+    out = capsys.readouterr().out.splitlines()
+    assert out[0].split() == ["domain", "bare", "steps/s", "wrapped", "steps/s", "ratio"]
+    name, bare, wrapped, ratio = out[1].split()
+    assert name == "gridworld" and float(ratio) > 0

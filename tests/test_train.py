@@ -6,12 +6,13 @@ import sys
 import pandas as pd
 import pytest
 
+import envs
 from runner import ConfigError
 from runner.config import validate, worker_progressions
 from runner.run import Run, run
 from tests.conftest import REPO
 
-DOMAINS = ["gridworld", "predator_prey", "point_maze", "directional_point_maze", "ant_maze", "hfo"]
+DOMAINS = list(envs.BUILT_IN)  # gridworld first: the cheap one
 PROGRESSIONS = ["none", "linear", "exponential", "friction", "uniform"]
 
 
@@ -219,3 +220,31 @@ def test_friction_learns_the_grid_world_where_the_target_alone_does_not(compose_
     target = run(compose_cfg("domain=gridworld", "progression=none", "total_steps=150000"),
                  tmp_path / "t")
     assert friction == 1.0 and target < friction
+
+
+def test_every_parameter_a_run_builds_with_is_in_its_config(compose_cfg, tmp_path):
+    """Nothing a run builds takes a default from code: its config.yaml records it."""
+    from baselines.rcg import ProgressReplay
+    from curriculum.noise import PARAMS
+    from curriculum.parallel import exponential_slopes
+    from runner.config import noise_for, seeds
+    from runner.rcg import RCGPlugin
+    for kind, params in PARAMS.items():
+        cfg = compose_cfg(f"noise={kind}")
+        assert set(cfg.noise) - {"kind"} == set(params), kind
+        if kind != "none":
+            noise_for(cfg)  # builds from the config's values alone
+    cfg = compose_cfg("domain=point_maze", "algorithm=exponential")
+    assert [p.s for p in worker_progressions(cfg)] == exponential_slopes(
+        cfg.workers, cfg.progression.s_min, cfg.progression.s_max)
+    cfg = compose_cfg("domain=gridworld", "baseline=rcg", "baseline.n_states=300")
+    s = seeds(cfg.seed, cfg.workers)
+    algo = RCGPlugin(cfg, tmp_path, s["env"], s["progression"][0]).algo
+    b = cfg.baseline
+    assert (algo.n_states, algo.n_old, algo.base_walk_length, algo.max_walk_length,
+            algo.low, algo.high, algo.min_rollouts, algo.n_replay_seeds) == (
+        b.n_states, b.n_old, b.walk_length, b.max_walk_length, b.low, b.high,
+        b.min_rollouts, b.n_replay_seeds)
+    assert isinstance(algo.replay, ProgressReplay)
+    assert (algo.replay.keep_low, algo.replay.keep_high, algo.replay.alpha) == (
+        b.replay_keep_low, b.replay_keep_high, b.replay_alpha)

@@ -17,6 +17,9 @@ n_new: 200                  # N_new: new starts drawn from them (at most; see ab
 n_old: 100                  # N_old: starts replayed from the buffer (at most)
 n_replay_seeds: 300         # seeds taken from the buffer when most starts were too hard
 replay: progress            # progress (learning-progress ranking, the ant's) | plain
+replay_keep_low: 0.02       # the progress buffer keeps starts with keep_low <= R <= keep_high
+replay_keep_high: 0.98
+replay_alpha: 0.3           # its learning-progress score: Q <- alpha (R_new - R_old) + (1 - alpha) Q
 low: 0.1                    # good starts: low < R < high
 high: 0.9
 min_rollouts: 2             # episodes from a start before its R counts

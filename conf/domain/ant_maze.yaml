@@ -1,6 +1,7 @@
 # Ant U maze (docs/design.md, "Domains"): gymnasium-robotics AntMaze v5, 4 m cells, success radius 1 m.
 name: ant_maze
 table: {label: Ant Maze, unit: "%", order: 4}   # display only; % = a rate x 100
+bench: {steps: 5000, target: 2000}   # make bench: random-action steps, target steps/s (2 cores)
 env: {}
 mapping:
   start_distance: {easy: 1.0, hard: 6.0}    # cells along the corridor to the goal

@@ -1,6 +1,7 @@
 # Directional-point G maze (docs/design.md, "Domains"); physics in envs/maze.py's docstring.
 name: directional_point_maze
 table: {label: Dir. P. M., unit: "%", order: 3}   # display only; % = a rate x 100
+bench: {steps: 30000, target: 20000}   # make bench: random-action steps, target steps/s (2 cores)
 env: {}
 mapping:
   start_distance: {easy: 1.0, hard: 16.0}   # cells along the corridor to the goal

@@ -1,6 +1,7 @@
 # Grid-world maze (docs/design.md, "Domains"). Layout and rewards as read from the paper.
 name: gridworld
 table: {label: GW Maze, unit: "%", order: 1}   # display only; % = a rate x 100
+bench: {steps: 50000, target: 50000}   # make bench: random-action steps, target steps/s (2 cores)
 env: {}                       # keyword overrides for envs.make (e.g. layout: [...])
 mapping:                      # curriculum.mapping: easy at c = 0, hard at c = 1
   start_distance: {easy: 1.0, hard: 14.0}   # path distance to the treasure

@@ -3,6 +3,7 @@
 # (LARG/HFO through hfo_py, for those who have it built): domain.env.backend=real
 name: hfo
 table: {label: 2v2 HFO, unit: "%", order: 5}   # display only; % = a rate x 100
+bench: {steps: 30000, target: 20000}   # make bench: random-action steps, target steps/s (2 cores)
 env:
   backend: builtin
 mapping:

@@ -1,6 +1,7 @@
 # Predator-prey (docs/design.md, "Domains").
 name: predator_prey
 table: {label: Pred. Prey, unit: steps, order: 6}   # display only; % = a rate x 100
+bench: {steps: 50000, target: 50000}   # make bench: random-action steps, target steps/s (2 cores)
 env: {}
 mapping:
   food_share: {easy: 0.3, hard: 0.02}   # share of cells holding food (chosen)

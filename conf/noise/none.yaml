@@ -1,2 +1,2 @@
-# Noise on the mapping (curriculum.noise); parameters at their documented defaults.
+# No noise on the mapping.
 kind: none

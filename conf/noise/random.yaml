@@ -1,2 +1,3 @@
-# Noise on the mapping (curriculum.noise); parameters at their documented defaults.
+# Noise on the mapping (curriculum.noise; docs/design.md, "Noise on the mapping").
 kind: random
+n: 8                  # knots equally spaced in x, y uniform in [0, 1]
