@@ -159,8 +159,10 @@ def test_shoot_when_kickable_sends_the_ball_goalward():
 def test_bad_actions_raise(bad):
     env = HFO()
     env.reset(seed=0)
-    with pytest.raises(ValueError, match="action"):
+    with pytest.raises(ValueError) as e:
         env.step(bad)
+    assert str(e.value) == ("action must be one of 0..4 (SHOOT, PASS, DRIBBLE, MOVE, "
+                            f"GO_TO_BALL), got {bad!r}")
 
 
 @pytest.mark.parametrize("c", [0.0, 0.5, 1.0])

@@ -52,7 +52,9 @@ def test_budget_spent_from_scorer_is_anytime():
 
 
 def test_bad_arguments():
-    with pytest.raises(ValueError, match="sources"):
+    with pytest.raises(ValueError) as e:
         search(("a", "a"), 3, fake_score)
-    with pytest.raises(ValueError, match="max_length"):
+    assert str(e.value) == "sources must be at least 2 distinct tasks, got ['a', 'a']"
+    with pytest.raises(ValueError) as e:
         search(SOURCES, 1, fake_score)
+    assert str(e.value) == "max_length must be >= 2, got 1"

@@ -25,7 +25,7 @@ def test_switch_and_mapping():
     m = Mapping({"offense_on_ball": Switch(True, False, at=0.2), "x": Interpolate(0.0, 1.0)})
     assert m(0.2) == {"offense_on_ball": True, "x": 0.2}
     assert m(0.21)["offense_on_ball"] is False
-    with pytest.raises(ValueError, match="c"):
+    with pytest.raises(ValueError, match=r"^c must lie in \[0, 1\], got 1.5$"):
         m(1.5)
 
 
@@ -35,8 +35,10 @@ def test_mapping_from_config():
                              "possession": {"easy": 1, "hard": 0, "at": 0.2}})
     assert m(0.0) == {"freeze": 20, "food": 0.3, "possession": 1}
     assert m(1.0) == {"freeze": 2, "food": 0.05, "possession": 0}
-    with pytest.raises(ValueError, match="freeze"):
+    with pytest.raises(ValueError) as e:
         Mapping.from_config({"freeze": {"easy": 20}})
+    assert str(e.value) == ("mapping parameter 'freeze' needs keys easy, hard (and "
+                            "optionally at); got ['easy']")
 
 
 def run_noise(kind, seed):
@@ -121,5 +123,7 @@ def test_performance_functions():
     assert get_performance("clipped_return")(ep) == 0.0
     assert get_performance("length")(ep) == 12.0
     assert get_performance("success")(Episode(1.0, 3, True)) == 1.0
-    with pytest.raises(ValueError, match="performance"):
+    with pytest.raises(ValueError) as e:
         get_performance("reward")
+    assert str(e.value) == ("performance must be one of ['clipped_return', 'length', "
+                            "'return', 'success'], got 'reward'")

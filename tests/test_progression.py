@@ -234,13 +234,14 @@ def test_every_registered_progression_builds_per_worker_from_plain_dicts():
 @pytest.mark.parametrize("bad", [float("nan"), float("inf"), -float("inf")])
 def test_update_rejects_non_finite(bad):
     for p in (Friction(3, 1.0), Linear(10), Constant()):
-        with pytest.raises(ValueError, match="performance"):
+        with pytest.raises(ValueError) as e:
             p.update(bad)
+        assert str(e.value) == f"performance must be finite, got {bad!r}"
 
 
 def test_negative_t_raises():
     for p in (Friction(3, 1.0), Linear(10), Exponential(10, 1.0), Constant()):
-        with pytest.raises(ValueError, match="t"):
+        with pytest.raises(ValueError, match=r"^t must be >= 0, got -1$"):
             p.complexity(-1)
 
 

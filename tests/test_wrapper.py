@@ -83,5 +83,6 @@ def test_noise_applied_before_mapping():
 
 
 def test_env_without_set_task_rejected():
-    with pytest.raises(ValueError, match="set_task"):
+    with pytest.raises(ValueError, match=r"CartPoleEnv object at .* has no set_task\(params\); "
+                       r"cannot hold a curriculum$"):
         CurriculumWrapper(gym.make("CartPole-v1"), Linear(10), lambda c: {}, "return")
