@@ -36,8 +36,8 @@ TABLES = {
         "title": "Comparison with the state of the art (paper Table 5), plus Uniform and "
                  "target only",
         "rows": [("friction_sampling", None), ("exponential", None),
-                 ("hts_cr", "HTS-CR (final)"), ("rcg", None), ("uniform", None),
-                 ("target", None)],
+                 ("hts_cr", "HTS-CR (final)"), ("rcg", None), ("alp_gmm", None), ("spdl", None),
+                 ("uniform", None), ("target", None)],
         "domains": DOMAINS, "groups": None, "open": True},
     "formulations": {
         "title": "Friction formulations (paper Table 2)",

@@ -218,6 +218,7 @@ def test_every_registered_progression_builds_per_worker_from_plain_dicts():
         "exponential": {"t_end_fraction": 0.8, "s_min": 0.2, "s_max": 2.0},
         "friction": {"formulation": "sampling", "min_interval": 10, "ratio": None},
         "schedule": {"complexities": [0.5], "starts": [0]},
+        "alp_gmm": {"fit_every": 250}, "spdl": {"update_every": 40},
     }
     assert set(configs) == set(PROGRESSIONS)
     for name, cfg in configs.items():

@@ -170,8 +170,8 @@ def test_interrupted_run_resumes_without_gaps_or_duplicates(compose_cfg, tmp_pat
      "config error: domain.target_performance=-1 is invalid; allowed: a number > "
      "domain.initial_performance (0.0)"),
     ("progression.name=cosine",
-     "config error: progression.name='cosine' is invalid; allowed: ['exponential', "
-     "'friction', 'linear', 'none', 'schedule', 'uniform']"),
+     "config error: progression.name='cosine' is invalid; allowed: ['alp_gmm', "
+     "'exponential', 'friction', 'linear', 'none', 'schedule', 'spdl', 'uniform']"),
 ])
 def test_bad_config_fails_with_one_clear_line(compose_cfg, override, message):
     cfg = compose_cfg(override)

@@ -1,0 +1,4 @@
+# @package _global_
+defaults:
+  - override /progression: alp_gmm
+  - override /baseline: none

@@ -1,0 +1,4 @@
+# @package _global_
+defaults:
+  - override /progression: spdl
+  - override /baseline: none
