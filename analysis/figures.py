@@ -72,6 +72,20 @@ def learning_curves(df, name: str, spec: dict, out: Path) -> list[Path]:
     return _save(fig, out, f"curves_{name}")
 
 
+def performance_profiles(df, out: Path) -> list[Path]:
+    """Share of runs whose normalised score exceeds tau, per method (analysis.aggregate)."""
+    from analysis.aggregate import profiles
+    taus = np.linspace(0, 1, 101)
+    fig, ax = plt.subplots(figsize=(5, 3.6), constrained_layout=True)
+    for label, share in profiles(df, taus).items():
+        ax.plot(taus, share, label=label)
+    ax.set(xlabel="normalised score tau", ylabel="share of runs with score > tau",
+           title="Performance profiles", xlim=(0, 1), ylim=(0, 1.02))
+    if ax.get_legend_handles_labels()[0]:
+        ax.legend(fontsize=7)
+    return _save(fig, out, "performance_profiles")
+
+
 def synthetic_performance(n: int = 1000) -> np.ndarray:
     """A linearly rising trend from 0 to 1 masked by a periodic wave."""
     t = np.arange(n)
@@ -138,6 +152,7 @@ def main(argv=None) -> list[Path]:
     written = []
     for name, spec in TABLES.items():
         written += learning_curves(df, name, spec, args.out)
+    written += performance_profiles(df, args.out)
     written += figure5_noise(args.out)
     written += figure2_progressions(args.out)
     print(f"{len(written)} figure files in {args.out}")

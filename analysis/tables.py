@@ -320,6 +320,10 @@ def main(argv=None) -> list[Path]:
         df.to_csv(args.out / "runs.csv", index=False)
     command = "make tables" + (f" RUNS={args.runs}" if args.runs != Path("outputs") else "")
     written = write_tables(df, skipped, args.out, command)
+    from analysis.aggregate import aggregate_table
+    agg = args.out / "tables" / "aggregate.md"
+    agg.write_text(aggregate_table(df, command, lambda m, d: not not_applicable(m, d)))
+    written.append(agg)
     print(f"{df.run.nunique()} runs from {args.runs}, {len(skipped)} skipped -> "
           f"{len(written)} table files in {args.out / 'tables'}")
     return written

@@ -1,0 +1,68 @@
+"""The cross-domain aggregate's statistics on crafted inputs, by hand."""
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from analysis.aggregate import (aggregate_table, improvement_ci, iqm, iqm_ci,
+                                performance_profile, probability_of_improvement, run_scores)
+
+
+def test_iqm_is_the_mean_of_the_middle_half():
+    assert iqm([1, 2, 3, 4, 5, 6, 7, 8]) == 4.5          # (3 + 4 + 5 + 6) / 4
+    assert iqm([0, 0, 0, 0, 1, 1, 1, 100]) == 0.5        # an outlier does not move it
+
+
+def test_probability_of_improvement_counts_ties_half():
+    # pairs: 1>0, 1<2, 2>0, 2=2: (1 + 0 + 1 + 0.5) / 4
+    assert probability_of_improvement([1, 2], [0, 2]) == 0.625
+    assert probability_of_improvement([1, 1], [1, 1]) == 0.5
+    # averaged over domains: 1 on the first, 0 on the second
+    p, lo, hi = improvement_ci([[1, 1], [0, 0]], [[0, 0], [1, 1]])
+    assert p == 0.5 and lo == hi == 0.5
+
+
+def test_bootstrap_interval_holds_the_estimate_and_repeats():
+    rng = np.random.default_rng(0)
+    by_domain = [rng.uniform(0, 1, 10), rng.uniform(0.5, 1, 10)]
+    point, lo, hi = iqm_ci(by_domain, seed=3)
+    assert lo <= point <= hi and 0 <= lo < hi <= 1
+    assert iqm_ci(by_domain, seed=3) == (point, lo, hi)
+    assert np.isnan(iqm_ci([[0.5]], seed=3)[1])           # one run: no interval
+
+
+def test_performance_profile_is_the_share_above_tau():
+    assert list(performance_profile([0.2, 0.5, 0.9], [0.0, 0.5, 0.95])) == \
+        pytest.approx([1.0, 1 / 3, 0.0])
+
+
+def _frame():
+    rows = []
+    for d in ("gridworld", "point_maze"):
+        for m, base, vals in (("friction_sampling", "none", [1.0, 0.9]),
+                              ("uniform", "none", [0.2, 0.6]),
+                              ("hts_cr", "hts_cr", [0.7])):
+            if m == "hts_cr" and d == "point_maze":
+                continue
+            for seed, v in enumerate(vals):
+                for step, metric in ((0, 0.0), (10, v), (20, v / 2)):
+                    rows.append({"domain": d, "method": m, "baseline": base, "run": f"{d}{m}{seed}",
+                                 "step": step, "metric": metric, "unit": "%", "label": m})
+    return pd.DataFrame(rows)
+
+
+def test_scores_take_the_best_evaluation_and_hts_crs_final():
+    scores, left_out = run_scores(_frame())
+    assert left_out == []
+    got = scores.set_index("run").score
+    assert got["gridworldfriction_sampling0"] == 1.0   # best of 0, 1.0, 0.5
+    assert got["gridworldhts_cr0"] == 0.35             # HTS-CR: its last, 0.7 / 2
+
+
+def test_the_table_aggregates_complete_methods_and_names_the_rest():
+    text = aggregate_table(_frame(), "make tables")
+    assert "## All methods: gridworld, point_maze" in text
+    row = next(line for line in text.splitlines() if line.startswith("| uniform |"))
+    # friction beats uniform in every pair on both domains
+    assert row.split(" | ")[1] == "4" and row.endswith("| 1.00 [1.00, 1.00] |")
+    assert "Not aggregated, runs missing on: hts_cr (point_maze)." in text
