@@ -30,7 +30,10 @@ from curriculum.progression import Progression, register
 
 
 class Teacher(Progression):
-    """What both teachers share: the normalisation, the pending c, the seed."""
+    """What both teachers share: the normalisation, the pending c, the seed, and a
+    ``summary()`` of their state, which a run logs beside ``curriculum.csv``."""
+
+    SUMMARY_FIELDS: tuple = ()
 
     def __init__(self, initial_performance: float, target_performance: float, seed):
         self.initial_performance = finite("initial_performance", initial_performance)
@@ -45,32 +48,48 @@ class Teacher(Progression):
     @classmethod
     def from_config(cls, cfg, n_workers, seeds, *, initial_performance, target_performance,
                     **run):
-        kwargs = {k: v for k, v in cfg.items() if k not in cls.META_KEYS}
-        return [cls(initial_performance=initial_performance,
-                    target_performance=target_performance, seed=s, **kwargs) for s in seeds]
+        """One teacher per worker, each with its own seed; with ``shared: true`` one
+        teacher (the first worker's seed) that every worker draws from and feeds."""
+        kwargs = {k: v for k, v in cfg.items() if k not in (*cls.META_KEYS, "shared")}
+        build = lambda s: cls(initial_performance=initial_performance,  # noqa: E731
+                              target_performance=target_performance, seed=s, **kwargs)
+        if cfg.get("shared"):
+            teacher = build(seeds[0])
+            return [SharedTeacher(teacher) for _ in range(n_workers)]
+        return [build(s) for s in seeds]
 
     def normalise(self, performance: float) -> float:
         p = finite("performance", performance)
         span = self.target_performance - self.initial_performance
         return min(max((p - self.initial_performance) / span, 0.0), 1.0)
 
+    def draw(self) -> float:
+        """The next c, in [0, 1]."""
+        return float(min(max(self._sample(), 0.0), 1.0))
+
+    def observe(self, c: float, performance: float) -> None:
+        """An episode at ``c`` ended with ``performance`` (the domain's units)."""
+        self._observe(float(c), self.normalise(performance))
+
     def complexity(self, t: int = 0) -> float:
         self._check_t(t)
-        c = float(min(max(self._sample(), 0.0), 1.0))
-        self._pending = c
-        return c
+        self._pending = self.draw()
+        return self._pending
 
     def update(self, performance: float) -> None:
-        p = self.normalise(performance)
         if self._pending is None:
             raise ValueError("update() before complexity(): no c was handed out")
         c, self._pending = self._pending, None
-        self._observe(c, p)
+        self.observe(c, performance)
 
     def _sample(self) -> float:
         raise NotImplementedError
 
     def _observe(self, c: float, p: float) -> None:
+        raise NotImplementedError
+
+    def summary(self) -> dict:
+        """The teacher's state in a few numbers (``SUMMARY_FIELDS``)."""
         raise NotImplementedError
 
     def _base_state(self) -> dict:
@@ -111,6 +130,19 @@ class ALPGMM(Teacher):
         self.perfs: list[float] = []
         self.alps: list[float] = []
         self.gmm: dict | None = None  # weights, means (k x 2), covariances (k x 2 x 2)
+        self.fits = 0
+
+    SUMMARY_FIELDS = ("episodes", "fits", "components", "weights", "mean_c", "sd_c", "mean_alp")
+
+    def summary(self) -> dict:
+        g = self.gmm or {}
+        r = lambda xs: " ".join(f"{x:.3g}" for x in xs)  # noqa: E731
+        return {"episodes": len(self.cs), "fits": self.fits,
+                "components": len(g.get("weights", [])),
+                "weights": r(g.get("weights", [])),
+                "mean_c": r(m[0] for m in g.get("means", [])),
+                "sd_c": r(math.sqrt(max(c[0][0], 0.0)) for c in g.get("covariances", [])),
+                "mean_alp": r(m[1] for m in g.get("means", []))}
 
     def _sample(self) -> float:
         if self.gmm is None or self._rng.random() < self.random_share:
@@ -149,15 +181,50 @@ class ALPGMM(Teacher):
                 best, best_aic = g, aic
         self.gmm = {"weights": best.weights_.tolist(), "means": best.means_.tolist(),
                     "covariances": best.covariances_.tolist()}
+        self.fits += 1
 
     def state_dict(self) -> dict:
         return {**self._base_state(), "cs": list(self.cs), "perfs": list(self.perfs),
-                "alps": list(self.alps), "gmm": self.gmm}
+                "alps": list(self.alps), "gmm": self.gmm, "fits": self.fits}
 
     def load_state_dict(self, state: dict) -> None:
         self._load_base(state)
         self.cs, self.perfs = list(state["cs"]), list(state["perfs"])
         self.alps, self.gmm = list(state["alps"]), state["gmm"]
+        self.fits = int(state["fits"])
+
+
+class SharedTeacher(Progression):
+    """A worker's handle on a teacher shared by every worker of a run: it draws from the
+    shared teacher and feeds it its own episodes, so the teacher learns from all of them.
+    The workers must live in one process (``vec_env: dummy``), where they hold the same
+    object; a checkpoint pickles them together, which keeps it one."""
+
+    def __init__(self, teacher: Teacher):
+        self.teacher = teacher
+        self._pending: float | None = None
+        self.SUMMARY_FIELDS = teacher.SUMMARY_FIELDS
+
+    def complexity(self, t: int = 0) -> float:
+        self._check_t(t)
+        self._pending = self.teacher.draw()
+        return self._pending
+
+    def update(self, performance: float) -> None:
+        if self._pending is None:
+            raise ValueError("update() before complexity(): no c was handed out")
+        c, self._pending = self._pending, None
+        self.teacher.observe(c, performance)
+
+    def summary(self) -> dict:
+        return self.teacher.summary()
+
+    def state_dict(self) -> dict:
+        return {"teacher": self.teacher.state_dict(), "pending": self._pending}
+
+    def load_state_dict(self, state: dict) -> None:
+        self.teacher.load_state_dict(state["teacher"])
+        self._pending = state["pending"]
 
 
 def beta_kl(a1: float, b1: float, a2: float, b2: float) -> float:
@@ -246,6 +313,13 @@ class SPDL(Teacher):
     @property
     def mean(self) -> float:
         return self.a / (self.a + self.b)
+
+    SUMMARY_FIELDS = ("episodes", "updates", "a", "b", "mean", "alpha")
+
+    def summary(self) -> dict:
+        return {"episodes": self.updates * self.update_every + len(self.batch),
+                "updates": self.updates, "a": round(self.a, 6), "b": round(self.b, 6),
+                "mean": round(self.mean, 6), "alpha": round(self.alpha, 6)}
 
     def state_dict(self) -> dict:
         return {**self._base_state(), "a": self.a, "b": self.b, "batch": list(self.batch),

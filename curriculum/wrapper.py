@@ -93,6 +93,10 @@ class CurriculumWrapper(gym.Wrapper):
                                   "episode": self.episodes}
         return obs, reward, terminated, truncated, info
 
+    def progression_summary(self) -> dict:
+        """The progression's ``summary()`` (a teacher's state), for the run's log."""
+        return self.progression.summary()
+
     def call_task_source(self, method: str, *args):
         """``task_source.<method>(*args)``: how a vec env reaches a worker's source
         (``venv.env_method("call_task_source", "set_starts", starts)``)."""

@@ -1,6 +1,7 @@
-"""Scripted controllers that follow a maze's corridor at full speed: the reachability
-check of docs/design.md, "Domains" (a scripted controller reaches the goal from the
-target start well within the cap)."""
+"""Scripted controllers: in the mazes, following the corridor at full speed (the
+reachability check of docs/design.md, "Domains": a scripted controller reaches the goal
+from the target start well within the cap); in predator-prey, fleeing and foraging
+(the domain is solvable, whatever PPO makes of it)."""
 
 from __future__ import annotations
 
@@ -86,3 +87,29 @@ class AntGait:
                 a[self.ACT[name]] = np.clip(self.kp * (want - q) - self.kd * qd, -1, 1)
         self.t += 1
         return a
+
+
+class FleeAndForage:
+    """Predator-prey from its observation alone: of the four moves, keep those that end
+    at least ``safe`` steps (Manhattan) from the predator, or the farthest if none does;
+    among them go toward the nearest food. On the target task it survives the full 1,000
+    steps (``tests/test_envs.py``), where a random policy lasts about 10."""
+
+    def __init__(self, safe: int = 3):
+        self.safe = int(safe)
+
+    def __call__(self, obs) -> int:
+        from envs.predator_prey import MOVES
+        size = obs.shape[-1]
+        agent, predator = np.argwhere(obs[0] > 0)[0], np.argwhere(obs[1] > 0)[0]
+        food = np.argwhere(obs[2] > 0)
+        best, best_key = 0, None
+        for action, move in enumerate(MOVES):
+            p = np.clip(agent + move, 0, size - 1)
+            threat = int(np.abs(p - predator).sum())
+            near = int(np.abs(food - p).sum(axis=1).min()) if len(food) else 0
+            key = (min(threat, self.safe), -near, threat)
+            if best_key is None or key > best_key:
+                best, best_key = action, key
+        return best
+

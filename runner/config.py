@@ -73,6 +73,9 @@ def validate(cfg: DictConfig) -> None:
         _fail("domain.target_performance", d.target_performance,
               f"a number > domain.initial_performance ({d.initial_performance})")
     cls = progression_class(cfg.progression)
+    if cfg.progression.get("shared") and cfg.vec_env != "dummy":
+        _fail("progression.shared", True, "false with vec_env=subproc (a shared teacher "
+              "lives in one process: vec_env=dummy)")
     try:  # the progression checks its own config: build the workers' instances once
         worker_progressions(cfg)
     except (ValueError, TypeError, KeyError) as e:

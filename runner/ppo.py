@@ -22,7 +22,8 @@ from omegaconf import DictConfig, OmegaConf
 import envs
 from curriculum.mapping import Mapping
 from curriculum.wrapper import CurriculumWrapper
-from runner.config import eval_interval, noise_for, ppo_settings, seeds, worker_progressions
+from runner.config import (eval_interval, noise_for, ppo_settings, progression_class, seeds,
+                           worker_progressions)
 from runner.io import CsvLog, write_atomic
 
 # 2: every worker pickled mid-episode with PPO's last observations, taken after the
@@ -150,6 +151,10 @@ def _callback_class():
         def _on_rollout_end(self) -> None:
             self.run.curriculum_log.append(self.rows)
             self.rows = []
+            if self.run.teacher_log is not None:
+                self.run.teacher_log.append(
+                    [{"step": self.num_timesteps, "worker": i, **s} for i, s in
+                     enumerate(self.run.venv.env_method("progression_summary"))])
             if self.run.plugin:
                 self.run.plugin.after_rollout(self.model, self.run.venv)
             self.run.after_rollout(self.model)
@@ -175,6 +180,10 @@ class Run:
         task_keys = (plugin.task_fields if plugin
                      else [f"task.{k}" for k in cfg.domain.mapping])
         self.curriculum_log = CsvLog(self.out / "curriculum.csv", CURRICULUM_FIELDS + task_keys)
+        # a teacher's state after every rollout, per worker (ALP-GMM's mixture, SPDL's Beta)
+        summary = getattr(progression_class(cfg.progression), "SUMMARY_FIELDS", ())
+        self.teacher_log = (CsvLog(self.out / "teacher.csv", ["step", "worker", *summary])
+                            if summary and plugin is None else None)
         self.eval_log = CsvLog(self.out / "eval.csv", None)
         self.bar = None
         self.venv = None
@@ -195,7 +204,9 @@ class Run:
             self.venv.save(str(tmp / "vecnormalize.pkl"))
         state = {"version": CHECKPOINT_VERSION, "num_timesteps": model.num_timesteps,
                  # the episodes in flight: every worker whole, and what PPO holds of them
-                 "snapshots": self.venv.env_method("snapshot"),
+                 # in one process, pickled together: objects they share stay shared
+                 "snapshots": (pickle.dumps(self._inner_venv().envs) if self._in_process()
+                               else self.venv.env_method("snapshot")),
                  "last_obs": model._last_obs,
                  "last_episode_starts": model._last_episode_starts,
                  "last_original_obs": getattr(model, "_last_original_obs", None),
@@ -203,7 +214,8 @@ class Run:
                  "ep_info_buffer": model.ep_info_buffer,
                  "ep_success_buffer": model.ep_success_buffer,
                  "episode_num": model._episode_num,
-                 "rows": {"curriculum": self.curriculum_log.rows, "eval": self.eval_log.rows},
+                 "rows": {"curriculum": self.curriculum_log.rows, "eval": self.eval_log.rows,
+                          "teacher": self.teacher_log.rows if self.teacher_log else None},
                  "next_eval": self.next_eval, "last_eval": self.last_eval,
                  "plugin": self.plugin.state_dict() if self.plugin else None,
                  "torch_rng": torch.get_rng_state(), "numpy_rng": np.random.get_state(),
@@ -218,13 +230,24 @@ class Run:
             if old.name != name:
                 shutil.rmtree(old, ignore_errors=True)
 
+    def _inner_venv(self):
+        return getattr(self.venv, "venv", self.venv)  # under VecNormalize, if any
+
+    def _in_process(self) -> bool:
+        from stable_baselines3.common.vec_env import DummyVecEnv
+        return isinstance(self._inner_venv(), DummyVecEnv)
+
     def _restore_in_flight(self, model, path: Path, state: dict) -> None:
         """The workers and PPO's view of them as the checkpoint left them, so training
         continues as if never stopped. A version-1 checkpoint restores the progressions
         and counters only; its episodes in flight restart from a reset."""
         if state.get("version", 1) >= 2:
-            for i, blob in enumerate(state["snapshots"]):
-                self.venv.env_method("restore", blob, indices=[i])
+            if isinstance(state["snapshots"], bytes):
+                for worker, saved in zip(self._inner_venv().envs, pickle.loads(state["snapshots"])):
+                    worker.__dict__.update(saved.__dict__)
+            else:
+                for i, blob in enumerate(state["snapshots"]):
+                    self.venv.env_method("restore", blob, indices=[i])
             model._last_obs = state["last_obs"]
             model._last_episode_starts = state["last_episode_starts"]
             if state["last_original_obs"] is not None:
@@ -297,6 +320,8 @@ class Run:
             model = PPO.load(path / "model.zip", env=self.venv, device="cpu")
             self._restore_in_flight(model, path, state)
             self.curriculum_log.open(keep_rows=state["rows"]["curriculum"])
+            if self.teacher_log is not None:
+                self.teacher_log.open(keep_rows=state["rows"].get("teacher") or 0)
             if self.eval_log.path.exists():
                 self.eval_log.open(keep_rows=state["rows"]["eval"])
             self.next_eval, self.last_eval = state["next_eval"], state["last_eval"]
@@ -312,6 +337,8 @@ class Run:
             set_random_seed(seeds(cfg.seed, cfg.workers)["torch"])
             model = PPO("MlpPolicy", self.venv, device="cpu", verbose=0, **ppo_kwargs(cfg))
             self.curriculum_log.open()
+            if self.teacher_log is not None:
+                self.teacher_log.open()
             if self.plugin:
                 self.plugin.open_logs()
         model.set_logger(logger)

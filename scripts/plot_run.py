@@ -1,5 +1,7 @@
 """One run's curriculum: each worker's complexity over env steps, the performance it
-fed the progression, and the evaluation on the target task beneath.
+fed the progression, and the evaluation on the target task beneath. A teacher's run
+(ALP-GMM, SPDL: a ``teacher.csv`` beside ``curriculum.csv``) adds, per worker, a heat
+map of the complexities it drew against env steps: its sampling distribution over time.
 
     python scripts/plot_run.py RUN_DIR [--out FILE.png] [--window 50]
 """
@@ -13,14 +15,30 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
+
+
+def sampling_heatmap(cur: pd.DataFrame, worker: int, bins: int = 40, c_bins: int = 20):
+    """``(density, step_edges, c_edges)``: the share of a worker's draws in each c bin,
+    per step bin (each column sums to 1 where the worker drew at all)."""
+    g = cur[cur.worker == worker]
+    edges = np.linspace(0, max(int(cur.step.max()), 1), bins + 1)
+    c_edges = np.linspace(0, 1, c_bins + 1)
+    h, _, _ = np.histogram2d(g.step, g.complexity, bins=[edges, c_edges])
+    totals = h.sum(axis=1, keepdims=True)
+    return np.divide(h, totals, out=np.zeros_like(h), where=totals > 0).T, edges, c_edges
 
 
 def plot_run(run: Path, out: Path | None = None, window: int = 50) -> Path:
     run = Path(run)
     cur = pd.read_csv(run / "curriculum.csv")
     ev = pd.read_csv(run / "eval.csv") if (run / "eval.csv").exists() else None
-    fig, axes = plt.subplots(3, 1, figsize=(9, 8), sharex=True, constrained_layout=True)
+    teacher = (run / "teacher.csv").exists()
+    workers = sorted(cur.worker.unique())
+    rows = 3 + (len(workers) if teacher else 0)
+    fig, axes = plt.subplots(rows, 1, figsize=(9, 8 + 1.6 * (rows - 3)), sharex=True,
+                             constrained_layout=True)
     for w, g in cur.groupby("worker"):
         color = f"C{int(w) % 10}"
         axes[0].scatter(g.step, g.complexity, s=2, alpha=0.15, color=color)
@@ -34,7 +52,13 @@ def plot_run(run: Path, out: Path | None = None, window: int = 50) -> Path:
     axes[1].set(ylabel="performance")
     if ev is not None and len(ev):
         axes[2].plot(ev.step, ev.metric, "k.-")
-    axes[2].set(ylabel="evaluation on target", xlabel="env steps")
+    axes[2].set(ylabel="evaluation on target", xlabel="" if teacher else "env steps")
+    if teacher:
+        for ax, w in zip(axes[3:], workers):
+            density, edges, c_edges = sampling_heatmap(cur, w)
+            ax.pcolormesh(edges, c_edges, density, cmap="viridis", vmin=0, shading="flat")
+            ax.set(ylabel=f"worker {w}: c drawn")
+        axes[-1].set(xlabel="env steps")
     out = Path(out) if out else run / "curriculum.png"
     fig.savefig(out, dpi=110)
     plt.close(fig)

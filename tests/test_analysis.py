@@ -184,14 +184,16 @@ def test_the_committed_runs_csv_rebuilds_the_same_tables(tmp_path):
     before = csv.read_text()
     tables.main(["--runs", str(csv), "--out", str(tmp_path / "b")])
     assert csv.read_text() == before  # the source is not rewritten
-    for t in tables.TABLES:
+    for t in [*tables.TABLES, "aggregate"]:
         a = (tmp_path / f"a/tables/{t}.md").read_text()
         b = (tmp_path / f"b/tables/{t}.md").read_text()
         # identical but for the command line the caption quotes
         assert a.replace(f"RUNS={tmp_path / 'runs'}`", f"RUNS={csv}`") == b
-        assert (tmp_path / f"a/tables/{t}.tex").read_text() == \
-            (tmp_path / f"b/tables/{t}.tex").read_text()
-    assert len(figures.main(["--runs", str(csv), "--out", str(tmp_path / "fig")])) == 12
+        if t != "aggregate":
+            assert (tmp_path / f"a/tables/{t}.tex").read_text() == \
+                (tmp_path / f"b/tables/{t}.tex").read_text()
+    # four tables' curves, the performance profiles, Figures 2 and 5; png and pdf each
+    assert len(figures.main(["--runs", str(csv), "--out", str(tmp_path / "fig")])) == 14
 
 
 @pytest.mark.parametrize("source", ["missing", "empty", "not_runs.csv"])

@@ -197,3 +197,15 @@ def test_an_envs_own_task_is_its_mappings_target(domain):
               for k, v in envs.domain_mapping(domain)(1.0).items()}
     own = {k: list(v) if isinstance(v, (tuple, list)) else v for k, v in env._task.items()}
     assert own == target
+
+
+def test_predator_prey_is_solvable_and_a_random_policy_dies_fast():
+    from envs._task import rollout
+    from envs.scripted import FleeAndForage
+    env = PredatorPrey()  # its own task: the target
+    scripted = [rollout(env, FleeAndForage(), seed=k)["length"] for k in range(10)]
+    assert np.mean(scripted) >= 500
+    rng = np.random.default_rng(0)
+    random = [rollout(env, lambda obs: int(rng.integers(4)), seed=k)["length"]
+              for k in range(50)]
+    assert np.mean(random) < 50

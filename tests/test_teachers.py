@@ -82,7 +82,8 @@ def test_the_yaml_holds_the_librarys_defaults(name):
     cfg = OmegaConf.to_container(OmegaConf.load(REPO / f"conf/progression/{name}.yaml"))
     params = {k: p.default for k, p in inspect.signature(PROGRESSIONS[name]).parameters.items()
               if k not in ("initial_performance", "target_performance", "seed")}
-    assert {k: v for k, v in cfg.items() if k not in ("name", "label", "title")} == params
+    assert {k: v for k, v in cfg.items()
+            if k not in ("name", "label", "title", "shared")} == params
 
 
 @pytest.mark.parametrize("domain", DOMAINS)
@@ -91,3 +92,42 @@ def test_each_teacher_trains_a_smoke_run_on_every_domain(compose_cfg, tmp_path, 
     cfg = compose_cfg(f"domain={domain}", f"algorithm={name}", "budget=smoke")
     assert run(cfg, tmp_path / "r", quiet=True) >= 0
     assert cfg.method == name and (tmp_path / "r/curriculum.csv").exists()
+
+
+def test_a_teachers_run_logs_its_state_and_plots_its_sampling(compose_cfg, tmp_path):
+    import pandas as pd
+
+    from scripts.plot_run import plot_run, sampling_heatmap
+    cfg = compose_cfg("domain=gridworld", "algorithm=spdl", "budget=smoke",
+                      "total_steps=8192", "progression.update_every=10")
+    run(cfg, tmp_path / "r", quiet=True)
+    log = pd.read_csv(tmp_path / "r/teacher.csv")
+    assert list(log.columns) == ["step", "worker", "episodes", "updates", "a", "b", "mean",
+                                 "alpha"]
+    assert set(log.worker) == set(range(cfg.workers)) and log.updates.max() >= 1
+    cur = pd.read_csv(tmp_path / "r/curriculum.csv")
+    density, edges, _ = sampling_heatmap(cur, 0)
+    drew = density.sum(axis=0) > 0
+    assert np.allclose(density.sum(axis=0)[drew], 1.0) and drew.any()
+    assert plot_run(tmp_path / "r").exists()
+
+
+def test_a_shared_teacher_learns_from_every_worker(compose_cfg, tmp_path):
+    import pandas as pd
+
+    from runner import ConfigError
+    from runner.config import validate, worker_progressions
+    cfg = compose_cfg("domain=gridworld", "algorithm=alp_gmm", "progression.shared=true",
+                      "progression.fit_every=20", "progression.bootstrap=20",
+                      "budget=smoke", "total_steps=4096")
+    handles = worker_progressions(cfg)
+    assert len({id(h.teacher) for h in handles}) == 1
+    run(cfg, tmp_path / "r", quiet=True)
+    log = pd.read_csv(tmp_path / "r/teacher.csv")
+    # one teacher: every worker reports the same state, which counts all their episodes
+    assert (log.groupby("step").episodes.nunique() == 1).all()
+    episodes = len(pd.read_csv(tmp_path / "r/curriculum.csv"))
+    assert log.episodes.iloc[-1] == episodes
+    with pytest.raises(ConfigError) as e:
+        validate(compose_cfg("algorithm=alp_gmm", "progression.shared=true", "vec_env=subproc"))
+    assert str(e.value).startswith("config error: progression.shared=True is invalid")

@@ -5,6 +5,7 @@
 name: alp_gmm
 label: alp_gmm
 title: ALP-GMM
+shared: false         # true: one teacher fed by every worker's episodes (needs vec_env: dummy)
 fit_every: 250        # episodes between two GMM fits, on the last fit_every (c, ALP) pairs
 bootstrap: 250        # uniform episodes before the first fit (the original: fit_every)
 k_max: 10             # components tried: 2 .. k_max, the lowest AIC kept (the original's 2-10)

@@ -6,6 +6,7 @@
 name: spdl
 label: spdl
 title: SPDL
+shared: false         # true: one teacher fed by every worker's episodes (needs vec_env: dummy)
 update_every: 40      # episodes between two updates of the distribution
 kl_bound: 0.05        # the KL trust region between successive distributions
 zeta: 1.45            # alpha = zeta x mean performance / KL(p || target) once active
