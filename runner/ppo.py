@@ -191,13 +191,13 @@ class Run:
     # -- checkpoints ------------------------------------------------------------------
     def save_checkpoint(self, model) -> None:
         import torch
+        from stable_baselines3.common.vec_env import VecNormalize
         ckpt = self.out / "ckpt"
         ckpt.mkdir(exist_ok=True)
         name = f"step_{model.num_timesteps:012d}"
         tmp = ckpt / f".{name}.tmp"
         shutil.rmtree(tmp, ignore_errors=True)
         tmp.mkdir()
-        from stable_baselines3.common.vec_env import VecNormalize
         model.save(tmp / "model.zip")
         normalize = isinstance(self.venv, VecNormalize)
         if normalize:  # its statistics; its per-worker returns are in flight (below)
