@@ -81,6 +81,12 @@ def validate(cfg: DictConfig) -> None:
     except (ValueError, TypeError, KeyError) as e:
         raise ConfigError(f"config error: progression={cfg.progression.name} "
                           f"({cls.__name__}): {e}") from None
+    features = ppo_settings(cfg).get("features_extractor")
+    if features is not None:
+        from runner.networks import FEATURES  # torch, only when one is asked for
+        if not isinstance(features, dict) or features.get("name") not in FEATURES:
+            _fail("algo.features_extractor", features,
+                  f"null or {{name: one of {sorted(FEATURES)}, ...}}")
     if cfg.noise.kind not in NOISE_KINDS:
         _fail("noise.kind", cfg.noise.kind, list(NOISE_KINDS))
     if cfg.domain.performance not in PERFORMANCE:
@@ -99,7 +105,8 @@ DISPLAY_KEYS = ("progress_bar", "torch_threads", "replace", "domain.table", "dom
 
 # keys added to the schema after runs were made, with the value those runs used: a saved
 # config.yaml without the key is the same run as a request holding this value
-ADDED_KEYS = {"eval_from": None, "baseline.replay_keep_low": 0.02,
+ADDED_KEYS = {"eval_from": None, "algo.features_extractor": None,
+              "baseline.replay_keep_low": 0.02,
               "baseline.replay_keep_high": 0.98, "baseline.replay_alpha": 0.3}
 
 

@@ -86,7 +86,14 @@ def ppo_kwargs(cfg: DictConfig) -> dict:
     algo.pop("normalize_reward")
     act = {"tanh": nn.Tanh, "relu": nn.ReLU}[algo.pop("activation")]
     net = algo.pop("net_arch")
-    return {**algo, "policy_kwargs": {"net_arch": net, "activation_fn": act}}
+    policy = {"net_arch": net, "activation_fn": act}
+    features = algo.pop("features_extractor")
+    if features is not None:  # else SB3's default: the observation flattened
+        from runner.networks import FEATURES
+        policy.update(features_extractor_class=FEATURES[features["name"]],
+                      features_extractor_kwargs={k: v for k, v in features.items()
+                                                 if k != "name"})
+    return {**algo, "policy_kwargs": policy}
 
 
 class Evaluator:

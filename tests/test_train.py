@@ -248,3 +248,16 @@ def test_every_parameter_a_run_builds_with_is_in_its_config(compose_cfg, tmp_pat
     assert isinstance(algo.replay, ProgressReplay)
     assert (algo.replay.keep_low, algo.replay.keep_high, algo.replay.alpha) == (
         b.replay_keep_low, b.replay_keep_high, b.replay_alpha)
+
+
+def test_a_domain_can_train_with_a_small_cnn(compose_cfg, tmp_path):
+    cfg = compose_cfg("domain=predator_prey", "algorithm=target", "budget=smoke",
+                      "+domain.ppo.features_extractor={name: small_cnn, features_dim: 32}")
+    run(cfg, tmp_path / "r", quiet=True)
+    from stable_baselines3 import PPO
+    model = PPO.load(tmp_path / "r/model.zip", device="cpu")
+    assert type(model.policy.features_extractor).__name__ == "SmallCNN"
+    with pytest.raises(ConfigError) as e:
+        validate(compose_cfg("algo.features_extractor={name: big_cnn}"))
+    assert str(e.value) == ("config error: algo.features_extractor={'name': 'big_cnn'} is "
+                            "invalid; allowed: null or {name: one of ['small_cnn'], ...}")

@@ -13,5 +13,7 @@ vf_coef: 0.5
 max_grad_norm: 0.5
 net_arch: [64, 64]            # separate policy and value networks of this shape
 activation: tanh
+features_extractor: null      # null: the observation flattened (SB3's default); or e.g.
+                              # {name: small_cnn, features_dim: 128} (runner/networks.py)
 normalize_reward: true        # VecNormalize on rewards only: the grid world's -2500 pit
                               # otherwise swamps the clipped gradient (measured: no learning)
