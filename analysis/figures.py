@@ -17,7 +17,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from analysis.collect import load_for_cli, repo_config  # noqa: E402
+from analysis.collect import CONF, load_for_cli, repo_config  # noqa: E402
 from analysis.stats import curves, final_performance, mean_ci  # noqa: E402
 from analysis.tables import TABLES, domain_info, resolve, scale_of  # noqa: E402
 from curriculum.noise import make_noise  # noqa: E402
@@ -126,18 +126,31 @@ def figure2_progressions(out: Path) -> list[Path]:
     return _save(fig, out, "figure2_progressions", dpi=130)
 
 
-def figure5_noise(out: Path, seeds=(0, 1, 2)) -> list[Path]:
+def figure5_noise(out: Path, seed: int = 0) -> list[Path]:
+    """The three noise kinds as the runs use them: each run draws one noise function
+    from its seed and worker count (``runner.config.seeds``), with its kind's parameters
+    (``conf/noise/``). Drawn: seed ``seed``'s function for each worker count among the
+    domains (and the domains that use it)."""
+    from runner.config import seeds as run_seeds
+    by_workers: dict = {}
+    for path in sorted((CONF / "domain").glob("*.yaml")):
+        d = repo_config("domain", path.stem)
+        by_workers.setdefault(int(d["workers"]), []).append(
+            (d.get("table") or {}).get("label", path.stem))
     x = np.linspace(0, 1, 501)
-    fig, axes = plt.subplots(1, 3, figsize=(11, 3.4), constrained_layout=True)
+    fig, axes = plt.subplots(1, 3, figsize=(11, 3.6), constrained_layout=True)
     for ax, (kind, title) in zip(axes, [("local", "Short (local) noise"),
                                         ("global", "Long (global) noise"),
                                         ("random", "Random noise")]):
+        params = {k: v for k, v in repo_config("noise", kind).items() if k != "kind"}
         ax.plot(x, x, "k--", lw=1, label="no noise")
-        for s in seeds:
-            params = {k: v for k, v in repo_config("noise", kind).items() if k != "kind"}
-            ax.plot(x, make_noise(kind, s, **params)(x), lw=1.2, label=f"seed {s}")
-        ax.set(title=title, xlabel="complexity c", ylabel="N(c)", xlim=(0, 1), ylim=(0, 1))
-        ax.legend(fontsize=7)
+        for workers, labels in sorted(by_workers.items()):
+            noise = make_noise(kind, run_seeds(seed, workers)["noise"], **params)
+            ax.plot(x, noise(x), lw=1.2, label=f"{workers} worker{'s' * (workers > 1)}: "
+                                                f"{', '.join(labels)}")
+        ax.set(title=f"{title}, seed {seed}", xlabel="complexity c", ylabel="N(c)",
+               xlim=(0, 1), ylim=(0, 1))
+        ax.legend(fontsize=6)
     return _save(fig, out, "figure5_noise")
 
 
