@@ -3,7 +3,7 @@ PY      := .venv/bin/python
 STAMP   := .venv/.installed
 export MUJOCO_GL ?= disable
 
-.PHONY: help install run test test-full bench tables figures slurm-check clean
+.PHONY: help install run test test-full bench tables figures archive restore slurm-check clean
 # the run folders, or (a fresh clone has none) the committed aggregate of them
 RUNS    ?= $(if $(wildcard outputs),outputs,results/runs.csv)
 
@@ -36,6 +36,12 @@ tables: $(STAMP)  ## the paper's tables (and results/runs.csv) from $(RUNS): run
 
 figures: $(STAMP)  ## learning curves from $(RUNS), and Figures 2 and 5
 	$(PY) -m analysis.figures --runs $(RUNS) --out results/figures
+
+archive: $(STAMP)  ## copy finished runs' small files (and unfinished HTS-CR searches) to results/runs/
+	$(PY) scripts/archive.py
+
+restore: $(STAMP)  ## on a fresh machine: bring results/runs/ back into outputs/, so sweeps skip and continue
+	$(PY) scripts/archive.py --restore
 
 slurm-check: $(STAMP)  ## a one-node Slurm here (root; apt), a 4-run sweep through it, checked (not in make test)
 	PY=$(PY) scripts/slurm_check.sh

@@ -20,6 +20,7 @@ replays its scored curricula for free and continues from the next one."""
 
 from __future__ import annotations
 
+import json
 import math
 import shutil
 from dataclasses import dataclass
@@ -137,7 +138,13 @@ def run_seed(seed: int, k: int) -> int:
 
 
 def target_training_performance(run_dir: Path) -> float:
-    """Mean performance of a sub-run's training episodes on the target (c = 1)."""
+    """Mean performance of a sub-run's training episodes on the target (c = 1): from its
+    ``meta.json`` where an archived run carries it, else from its ``curriculum.csv``."""
+    meta = Path(run_dir) / "meta.json"
+    if meta.exists():
+        saved = json.loads(meta.read_text()).get("target_training_performance")
+        if saved is not None:
+            return float(saved)
     log = pd.read_csv(run_dir / "curriculum.csv")
     target = log.performance[log.complexity >= 1.0]
     return float(target.mean()) if len(target) else -math.inf

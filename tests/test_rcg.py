@@ -252,3 +252,40 @@ def test_interrupted_rcg_run_resumes(compose_cfg, tmp_path, monkeypatch):
     cur = pd.read_csv(tmp_path / "r/curriculum.csv")
     for _, g in cur.groupby("worker"):
         assert list(g.episode) == list(range(1, len(g) + 1))
+
+
+def test_an_archived_hts_cr_search_continues_on_a_fresh_machine(compose_cfg, tmp_path,
+                                                                   monkeypatch):
+    """Interrupted, archived (small files only), restored into an empty outputs/, and
+    relaunched: the search goes on from its finished scores to the same result."""
+    import runner.run as rr
+    from scripts.archive import archive, restore
+    cfg = compose_cfg("domain=gridworld", "baseline=hts_cr", "budget=smoke",
+                      "baseline.runs_per_evaluation=1", "baseline.budget_multiplier=4")
+    full = run(cfg, tmp_path / "full/gridworld/hts_cr/seed=0")
+    original, calls = rr.Run.train, {"n": 0}
+
+    def crash_on_third_score(self):
+        calls["n"] += 1
+        if calls["n"] == 3:
+            raise KeyboardInterrupt
+        return original(self)
+
+    monkeypatch.setattr(rr.Run, "train", crash_on_third_score)
+    first = tmp_path / "machine1"
+    with pytest.raises(KeyboardInterrupt):
+        run(cfg, first / "gridworld/hts_cr/seed=0")
+    monkeypatch.setattr(rr.Run, "train", original)
+    counts = archive(first, tmp_path / "archive")
+    assert counts["searches"] == 1 and counts["finished"] == 0
+    assert not list((tmp_path / "archive").rglob("curriculum.csv"))  # small files only
+    second = tmp_path / "machine2"
+    assert restore(tmp_path / "archive", second)["restored"] == 1
+    calls["n"] = 0
+    monkeypatch.setattr(rr.Run, "train", lambda self: (calls.__setitem__("n", calls["n"] + 1),
+                                                      original(self))[1])
+    assert run(cfg, second / "gridworld/hts_cr/seed=0") == full
+    a = pd.read_csv(tmp_path / "full/gridworld/hts_cr/seed=0/hts_cr_search.csv")
+    b = pd.read_csv(second / "gridworld/hts_cr/seed=0/hts_cr_search.csv")
+    pd.testing.assert_frame_equal(a, b)
+    assert calls["n"] == (len(a) - 2) + 1  # the 2 scores made before are not made again

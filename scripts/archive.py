@@ -1,0 +1,110 @@
+"""Keep finished runs when ``outputs/`` does not survive a machine, and bring them back.
+
+    python scripts/archive.py                 # outputs/ -> results/runs/ (commit it)
+    python scripts/archive.py --restore       # results/runs/ -> outputs/ (a fresh machine)
+
+The archive holds each run's small files: ``config.yaml``, ``meta.json``, ``eval.csv``
+and RCG's ``rcg.csv`` / HTS-CR's ``hts_cr_search.csv`` (no checkpoints, models or
+per-episode logs). Finished runs are archived; so is an unfinished HTS-CR search, with
+the scores it has finished (each scoring run's config, meta and evaluation, and its
+tie-break, the mean training performance on the target, written into its meta), so a
+relaunch elsewhere continues the search instead of starting it again. Restoring copies
+what ``outputs/`` lacks: a relaunched sweep then skips the finished runs and continues
+the searches (their final runs start afresh), and ``make tables`` reads them.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import shutil
+import sys
+from pathlib import Path
+
+KEEP = ("config.yaml", "meta.json", "eval.csv", "rcg.csv", "hts_cr_search.csv")
+SUB_KEEP = ("config.yaml", "meta.json", "eval.csv")
+
+
+def _status(run: Path) -> str | None:
+    try:
+        return json.loads((run / "meta.json").read_text()).get("status")
+    except (OSError, json.JSONDecodeError):
+        return None
+
+
+def top_level_runs(root: Path) -> list[Path]:
+    """``<domain>/<method>/seed=<n>`` folders holding a ``meta.json``."""
+    return sorted(p.parent for p in Path(root).glob("*/*/seed=*/meta.json"))
+
+
+def _copy(src: Path, dst: Path, names) -> int:
+    dst.mkdir(parents=True, exist_ok=True)
+    size = 0
+    for name in names:
+        if (src / name).exists():
+            shutil.copy2(src / name, dst / name)
+            size += (dst / name).stat().st_size
+    return size
+
+
+def _archive_search(run: Path, dst: Path) -> int:
+    """An HTS-CR run's finished scoring runs, each with its tie-break in its meta."""
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+    from runner.hts_cr import target_training_performance
+    size = 0
+    for sub in sorted(run.glob("search/*/run_*")):
+        if _status(sub) != "finished":
+            continue
+        out = dst / sub.relative_to(run)
+        size += _copy(sub, out, SUB_KEEP)
+        meta = json.loads((out / "meta.json").read_text())
+        meta.setdefault("target_training_performance", target_training_performance(sub))
+        (out / "meta.json").write_text(json.dumps(meta, indent=1))
+    return size
+
+
+def archive(src: Path, dst: Path) -> dict:
+    counts = {"finished": 0, "searches": 0, "bytes": 0}
+    for run in top_level_runs(src):
+        status, rel = _status(run), run.relative_to(src)
+        hts_cr = (run / "hts_cr_search.csv").exists()
+        if status != "finished" and not hts_cr:
+            continue
+        counts["bytes"] += _copy(run, dst / rel, KEEP)
+        if hts_cr:
+            counts["bytes"] += _archive_search(run, dst / rel)
+        counts["finished" if status == "finished" else "searches"] += 1
+    return counts
+
+
+def restore(src: Path, dst: Path) -> dict:
+    counts = {"restored": 0, "present": 0}
+    for run in top_level_runs(src):
+        target = dst / run.relative_to(src)
+        if (target / "meta.json").exists():
+            counts["present"] += 1
+            continue
+        shutil.copytree(run, target, dirs_exist_ok=True)
+        counts["restored"] += 1
+    return counts
+
+
+def main(argv=None) -> dict:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--restore", action="store_true", help="archive -> outputs")
+    ap.add_argument("--outputs", type=Path, default=Path("outputs"))
+    ap.add_argument("--archive", type=Path, default=Path("results/runs"))
+    args = ap.parse_args(argv)
+    if args.restore:
+        c = restore(args.archive, args.outputs)
+        print(f"restored {c['restored']} runs into {args.outputs} "
+              f"({c['present']} there already)")
+    else:
+        c = archive(args.outputs, args.archive)
+        print(f"archived {c['finished']} finished runs and {c['searches']} unfinished "
+              f"HTS-CR searches into {args.archive} ({c['bytes'] / 1e6:.1f} MB)")
+    return c
+
+
+if __name__ == "__main__":
+    main()
