@@ -204,12 +204,14 @@ def test_hts_cr_plan_finishes_the_pairs_and_tries_longer_curricula(domain, capsy
     assert int(fewer.group(1)) + int(fewer.group(2)) + int(fewer.group(3)) < pairs + len3 + len4
 
 
-def test_killed_hts_cr_search_continues_from_the_last_scored_curriculum(compose_cfg, tmp_path,
-                                                                        monkeypatch):
+SMALL_HTS_CR = ("domain=gridworld", "baseline=hts_cr", "budget=smoke",
+                "baseline.runs_per_evaluation=1", "baseline.budget_multiplier=4")
+
+
+def interrupt_third_score(cfg, out, monkeypatch):
+    """Run HTS-CR into ``out`` with its third training interrupted (a kill); returns
+    the unpatched ``Run.train``."""
     import runner.run as rr
-    cfg = compose_cfg("domain=gridworld", "baseline=hts_cr", "budget=smoke",
-                      "baseline.runs_per_evaluation=1", "baseline.budget_multiplier=4")
-    full = run(cfg, tmp_path / "full")
     original, calls = rr.Run.train, {"n": 0}
 
     def crash_on_third_score(self):
@@ -220,9 +222,16 @@ def test_killed_hts_cr_search_continues_from_the_last_scored_curriculum(compose_
 
     monkeypatch.setattr(rr.Run, "train", crash_on_third_score)
     with pytest.raises(KeyboardInterrupt):
-        run(cfg, tmp_path / "killed")
+        run(cfg, out)
     monkeypatch.setattr(rr.Run, "train", original)
-    calls["n"] = 0
+    return original
+
+
+def test_killed_hts_cr_search_continues_from_the_last_scored_curriculum(compose_cfg, tmp_path,
+                                                                        monkeypatch):
+    cfg = compose_cfg(*SMALL_HTS_CR)
+    full = run(cfg, tmp_path / "full")
+    interrupt_third_score(cfg, tmp_path / "killed", monkeypatch)
     assert run(cfg, tmp_path / "killed") == full
     a = pd.read_csv(tmp_path / "full/hts_cr_search.csv")
     b = pd.read_csv(tmp_path / "killed/hts_cr_search.csv")
@@ -260,28 +269,16 @@ def test_an_archived_hts_cr_search_continues_on_a_fresh_machine(compose_cfg, tmp
     relaunched: the search goes on from its finished scores to the same result."""
     import runner.run as rr
     from scripts.archive import archive, restore
-    cfg = compose_cfg("domain=gridworld", "baseline=hts_cr", "budget=smoke",
-                      "baseline.runs_per_evaluation=1", "baseline.budget_multiplier=4")
+    cfg = compose_cfg(*SMALL_HTS_CR)
     full = run(cfg, tmp_path / "full/gridworld/hts_cr/seed=0")
-    original, calls = rr.Run.train, {"n": 0}
-
-    def crash_on_third_score(self):
-        calls["n"] += 1
-        if calls["n"] == 3:
-            raise KeyboardInterrupt
-        return original(self)
-
-    monkeypatch.setattr(rr.Run, "train", crash_on_third_score)
     first = tmp_path / "machine1"
-    with pytest.raises(KeyboardInterrupt):
-        run(cfg, first / "gridworld/hts_cr/seed=0")
-    monkeypatch.setattr(rr.Run, "train", original)
+    original = interrupt_third_score(cfg, first / "gridworld/hts_cr/seed=0", monkeypatch)
     counts = archive(first, tmp_path / "archive")
     assert counts["searches"] == 1 and counts["finished"] == 0
     assert not list((tmp_path / "archive").rglob("curriculum.csv"))  # small files only
     second = tmp_path / "machine2"
     assert restore(tmp_path / "archive", second)["restored"] == 1
-    calls["n"] = 0
+    calls = {"n": 0}
     monkeypatch.setattr(rr.Run, "train", lambda self: (calls.__setitem__("n", calls["n"] + 1),
                                                       original(self))[1])
     assert run(cfg, second / "gridworld/hts_cr/seed=0") == full
