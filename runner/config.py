@@ -89,6 +89,10 @@ def validate(cfg: DictConfig) -> None:
                   f"null or {{name: one of {sorted(FEATURES)}, ...}}")
     if cfg.noise.kind not in NOISE_KINDS:
         _fail("noise.kind", cfg.noise.kind, list(NOISE_KINDS))
+    try:  # its parameters, from conf/noise/<kind>.yaml
+        noise_for(cfg)
+    except (ValueError, TypeError) as e:
+        raise ConfigError(f"config error: noise={cfg.noise.kind}: {e}") from None
     if cfg.domain.performance not in PERFORMANCE:
         _fail("domain.performance", cfg.domain.performance, sorted(PERFORMANCE))
     try:

@@ -169,12 +169,14 @@ def test_interrupted_run_resumes_without_gaps_or_duplicates(compose_cfg, tmp_pat
     ("domain.target_performance=-1",
      "config error: domain.target_performance=-1 is invalid; allowed: a number > "
      "domain.initial_performance (0.0)"),
+    ("noise=local ~noise.sigma",
+     "config error: noise=local: noise 'local' takes ['n', 'sigma'], got ['n']"),
     ("progression.name=cosine",
      "config error: progression.name='cosine' is invalid; allowed: ['alp_gmm', "
      "'exponential', 'friction', 'linear', 'none', 'schedule', 'spdl', 'uniform']"),
 ])
 def test_bad_config_fails_with_one_clear_line(compose_cfg, override, message):
-    cfg = compose_cfg(override)
+    cfg = compose_cfg(*override.split())
     with pytest.raises(ConfigError) as e:
         validate(cfg)
     assert str(e.value) == message
