@@ -131,6 +131,7 @@ class ALPGMM(Teacher):
         self.alps: list[float] = []
         self.gmm: dict | None = None  # weights, means (k x 2), covariances (k x 2 x 2)
         self.fits = 0
+        self._cbuf, self._cbuf_n = None, 0  # self.cs as an array (see _history)
 
     SUMMARY_FIELDS = ("episodes", "fits", "components", "weights", "mean_c", "sd_c", "mean_alp")
 
@@ -154,10 +155,21 @@ class ALPGMM(Teacher):
         sd = math.sqrt(max(self.gmm["covariances"][k][0][0], 0.0))
         return float(self._rng.normal(mean, sd))
 
+    def _history(self) -> np.ndarray:
+        """The c handed out so far as an array, kept and grown by doubling rather than
+        rebuilt every episode (a grid-world worker sees some 18,000 episodes)."""
+        n, buf, have = len(self.cs), self._cbuf, self._cbuf_n
+        if buf is None or len(buf) < n:
+            buf = np.empty(max(1024, 2 * n))
+            have = 0
+        buf[have:n] = self.cs[have:n]
+        self._cbuf, self._cbuf_n = buf, n
+        return buf[:n]
+
     def _observe(self, c: float, p: float) -> None:
         alp = 0.0
         if len(self.cs) > self.min_history:
-            near = int(np.argmin(np.abs(np.asarray(self.cs) - c)))
+            near = int(np.argmin(np.abs(self._history() - c)))
             alp = abs(p - self.perfs[near])
         self.cs.append(c)
         self.perfs.append(p)
@@ -167,18 +179,22 @@ class ALPGMM(Teacher):
             self._fit()
 
     def _fit(self) -> None:
-        from sklearn.mixture import GaussianMixture  # only when ALP-GMM fits
+        # only when ALP-GMM fits; one BLAS thread: on small data the thread pool's
+        # overhead dominates (measured: 5,000 episodes 100 s with it, 9 s without)
+        from sklearn.mixture import GaussianMixture
+        from threadpoolctl import threadpool_limits
         data = np.column_stack([self.cs[-self.fit_every:], self.alps[-self.fit_every:]])
         best, best_aic = None, math.inf
-        for k in range(2, self.k_max + 1):
-            if k > len(data):
-                break
-            seed = int(self._rng.integers(2**31 - 1))
-            g = GaussianMixture(n_components=k, covariance_type="full", random_state=seed,
-                                reg_covar=1e-6).fit(data)
-            aic = g.aic(data)
-            if aic < best_aic:
-                best, best_aic = g, aic
+        with threadpool_limits(1):
+            for k in range(2, self.k_max + 1):
+                if k > len(data):
+                    break
+                seed = int(self._rng.integers(2**31 - 1))
+                g = GaussianMixture(n_components=k, covariance_type="full",
+                                    random_state=seed, reg_covar=1e-6).fit(data)
+                aic = g.aic(data)
+                if aic < best_aic:
+                    best, best_aic = g, aic
         self.gmm = {"weights": best.weights_.tolist(), "means": best.means_.tolist(),
                     "covariances": best.covariances_.tolist()}
         self.fits += 1
@@ -192,6 +208,7 @@ class ALPGMM(Teacher):
         self.cs, self.perfs = list(state["cs"]), list(state["perfs"])
         self.alps, self.gmm = list(state["alps"]), state["gmm"]
         self.fits = int(state["fits"])
+        self._cbuf, self._cbuf_n = None, 0
 
 
 class SharedTeacher(Progression):

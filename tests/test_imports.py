@@ -51,8 +51,9 @@ def test_no_module_imports_one_that_imports_it_back():
 
 
 def test_the_framework_imports_only_numpy_scipy_and_gymnasium():
-    # scikit-learn only inside ALPGMM._fit, imported when it fits
-    allowed = {"numpy", "scipy", "gymnasium", "curriculum", "__future__", "sklearn"}
+    # scikit-learn (and its threadpoolctl) only inside ALPGMM._fit, imported when it fits
+    allowed = {"numpy", "scipy", "gymnasium", "curriculum", "__future__", "sklearn",
+               "threadpoolctl"}
     for path in (REPO / "curriculum").rglob("*.py"):
         roots = {i.split(".")[0] for i in imports_of(path)} - set(sys.stdlib_module_names)
         assert roots <= allowed, (path.name, roots - allowed)
