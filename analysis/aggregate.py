@@ -100,6 +100,13 @@ def run_scores(df: pd.DataFrame) -> tuple[pd.DataFrame, list[str]]:
         sorted(left_out)
 
 
+def _interval(lo: float, hi: float, fmt: str) -> str:
+    """``[lo, hi]``, or why there is none (a domain with a single run)."""
+    if math.isnan(lo):
+        return "[no CI: one run on a domain]"
+    return f"[{lo:{fmt}}, {hi:{fmt}}]"
+
+
 def aggregate_table(df: pd.DataFrame, command: str, applies=lambda method, domain: True,
                     seed: int = 0) -> str:
     """The aggregate over the domains friction has runs on: every method with runs on
@@ -141,9 +148,9 @@ def aggregate_table(df: pd.DataFrame, command: str, applies=lambda method, domai
             poi = "—"
             if m != REFERENCE:
                 p, plo, phi = improvement_ci(ref, by, seed)
-                poi = f"{p:.2f} [{plo:.2f}, {phi:.2f}]"
+                poi = f"{p:.2f} {_interval(plo, phi, '.2f')}"
             out.append(f"| {labels.get(m, m)} | {sum(map(len, by))} | "
-                       f"{point:.3f} [{lo:.3f}, {hi:.3f}] | {poi} |")
+                       f"{point:.3f} {_interval(lo, hi, '.3f')} | {poi} |")
         missing = [f"{labels.get(m, m)} ({', '.join(sorted(set(doms) - have[m]))})"
                    for m in group if m not in complete]
         if missing:
