@@ -96,11 +96,6 @@ def load_run(path: Path) -> pd.DataFrame:
 
 
 def repo_config(group: str, name: str) -> dict:
-    """``conf/<group>/<name>.yaml``, as a plain dict (interpolations unresolved)."""
-    return _repo_node(group, name)
-
-
-def _repo_node(group: str, name: str):
     """``conf/<group>/<name>.yaml`` as a plain dict, interpolations unresolved."""
     path = CONF / group / f"{name}.yaml"
     return OmegaConf.to_container(OmegaConf.load(path), resolve=False) if path.exists() else {}
@@ -110,7 +105,7 @@ def domain_display(name: str, node=None) -> dict:
     """A domain's label, unit, table order and metric name: from ``node`` (a run's
     ``domain`` config) where it has them, else from ``conf/domain/<name>.yaml``, else
     the name itself (unit "", last)."""
-    repo = _repo_node("domain", name)
+    repo = repo_config("domain", name)
     table = OmegaConf.select(node, "table") if node is not None else None
     table = table or repo.get("table") or {}
     metric = (OmegaConf.select(node, "eval.metric") if node is not None else None) \
@@ -125,8 +120,8 @@ def method_label(cfg) -> str:
     a title."""
     b, p = cfg.baseline, cfg.progression
     if b.name != "none":
-        return str(b.get("title") or _repo_node("baseline", b.name).get("title") or b.name)
-    title = p.get("title") or _repo_node("progression", p.name).get("title")
+        return str(b.get("title") or repo_config("baseline", b.name).get("title") or b.name)
+    title = p.get("title") or repo_config("progression", p.name).get("title")
     if not title:
         return str(cfg.method)
     title = str(title).replace("${progression.formulation}", str(p.get("formulation")))
@@ -141,9 +136,9 @@ def default_label(method: str) -> str:
     """A method's title from the repository's config files, for a table row with no run
     yet: the baseline of that name, or the progression whose folder label it is."""
     if (CONF / "baseline" / f"{method}.yaml").exists():
-        return str(_repo_node("baseline", method).get("title") or method)
+        return str(repo_config("baseline", method).get("title") or method)
     for path in sorted((CONF / "progression").glob("*.yaml")):
-        node = _repo_node("progression", path.stem)
+        node = repo_config("progression", path.stem)
         sub = {"${progression.formulation}": str(node.get("formulation"))}
         label, title = str(node.get("label")), str(node.get("title") or method)
         for k, v in sub.items():
@@ -174,7 +169,7 @@ def _fill_display(df: pd.DataFrame) -> pd.DataFrame:
             "progression": {"name": r.progression,
                             "formulation": None if pd.isna(r.formulation) else r.formulation},
             "workers": int(r.workers),
-            "domain": {"workers": _repo_node("domain", r.domain).get("workers", r.workers)}}))
+            "domain": {"workers": repo_config("domain", r.domain).get("workers", r.workers)}}))
             for r in runs.itertuples(index=False)}
         df.loc[missing, "label"] = [labels[tuple(r)] for r in
                                     df.loc[missing, keys].itertuples(index=False)]
