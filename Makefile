@@ -4,8 +4,9 @@ STAMP   := .venv/.installed
 export MUJOCO_GL ?= disable
 
 .PHONY: help install run test test-full bench tables figures archive restore slurm-check clean
-# the run folders, or (a fresh clone has none) the committed aggregate of them
-RUNS    ?= $(if $(wildcard outputs),outputs,results/runs.csv)
+# unset: outputs/ and its archive results/runs/ (a run in both counts once), or the
+# committed aggregate results/runs.csv where neither is there; or folders / a runs.csv
+RUNS    ?=
 
 help:  ## list the targets
 	@grep -E '^[a-z-]+:.*##' $(MAKEFILE_LIST) | awk -F':.*## ' '{printf "  make %-10s %s\n", $$1, $$2}'
@@ -27,15 +28,16 @@ test: $(STAMP)  ## the fast test suite
 test-full: $(STAMP)  ## every test, the slow ones included
 	$(PY) -m pytest -q -m "slow or not slow"
 
-bench: $(STAMP)  ## benchmarks that print figures (env throughput; PPO with vs without the wrapper)
+bench: $(STAMP)  ## benchmarks that print figures (env throughput; PPO with vs without the wrapper; evaluation batched vs not, ~25 min)
 	$(PY) scripts/bench_envs.py
 	$(PY) scripts/bench_ppo.py
+	$(PY) scripts/bench_eval.py
 
-tables: $(STAMP)  ## the paper's tables (and results/runs.csv) from $(RUNS): run folders or a runs.csv
-	$(PY) -m analysis.tables --runs $(RUNS) --out results
+tables: $(STAMP)  ## the paper's tables (and results/runs.csv) from outputs/ and results/runs/ (or RUNS=...)
+	$(PY) -m analysis.tables $(if $(RUNS),--runs $(RUNS)) --out results
 
-figures: $(STAMP)  ## learning curves from $(RUNS), and Figures 2 and 5
-	$(PY) -m analysis.figures --runs $(RUNS) --out results/figures
+figures: $(STAMP)  ## learning curves from the same runs as tables, and Figures 2 and 5
+	$(PY) -m analysis.figures $(if $(RUNS),--runs $(RUNS)) --out results/figures
 
 archive: $(STAMP)  ## copy finished runs' small files (and unfinished HTS-CR searches) to results/runs/
 	$(PY) scripts/archive.py

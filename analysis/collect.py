@@ -1,8 +1,11 @@
 """Run folders -> one tidy frame (domain, method, formulation, workers, noise, seed,
 step, metric). A folder with a missing or half-written file is reported by name and
-skipped; it never silently drops out of a mean. The same frame, saved as
-``results/runs.csv``, can be read back with :func:`load`, so the committed aggregate
-rebuilds the tables and figures without the raw run folders."""
+skipped; it never silently drops out of a mean. Several roots combine (``outputs/`` and
+the archive ``results/runs/``): a run found under two of them, at the same path below
+each, is one run when its commit, config and ``eval.csv`` agree, and a conflict
+otherwise (:class:`Conflict`). The same frame, saved as ``results/runs.csv``, can be
+read back with :func:`load`, so the committed aggregate rebuilds the tables and figures
+without the run folders."""
 
 from __future__ import annotations
 
@@ -176,13 +179,51 @@ def _fill_display(df: pd.DataFrame) -> pd.DataFrame:
     return df
 
 
-def collect(root: Path) -> tuple[pd.DataFrame, list[Skipped]]:
-    frames, skipped = [], []
-    for path in find_runs(Path(root)):
+class Conflict(Exception):
+    """One run found twice, the two copies differing."""
+
+
+def difference(a: Path, b: Path) -> str | None:
+    """How two copies of a run differ (their commit, config or ``eval.csv``), or None
+    when they are the same run; the thinned logs of an archive are not compared."""
+    def commit(p):
         try:
-            frames.append(load_run(path))
-        except (ValueError, OSError, pd.errors.ParserError) as e:
-            skipped.append(Skipped(str(path), str(e)))
+            return json.loads((p / "meta.json").read_text()).get("commit")
+        except (OSError, json.JSONDecodeError):
+            return None
+    if commit(a) != commit(b):
+        return f"commit {commit(a)} vs {commit(b)}"
+    if OmegaConf.load(a / "config.yaml") != OmegaConf.load(b / "config.yaml"):
+        return "config.yaml"
+    if (a / "eval.csv").read_bytes() != (b / "eval.csv").read_bytes():
+        return "eval.csv"
+    return None
+
+
+def collect(roots) -> tuple[pd.DataFrame, list[Skipped]]:
+    """The finished runs under ``roots`` (one folder or several); a run under several
+    roots counts once, or raises :class:`Conflict` naming it."""
+    roots = [Path(roots)] if isinstance(roots, (str, Path)) else [Path(r) for r in roots]
+    copies: dict[Path, list] = {}  # path below its root -> [(folder, frame or error)]
+    for root in roots:
+        for path in find_runs(root):
+            try:
+                got = load_run(path)
+            except (ValueError, OSError, pd.errors.ParserError) as e:
+                got = e
+            copies.setdefault(path.relative_to(root), []).append((path, got))
+    frames, skipped = [], []
+    for rel, found in sorted(copies.items()):
+        good = [(p, f) for p, f in found if isinstance(f, pd.DataFrame)]
+        if not good:
+            skipped.append(Skipped(str(found[0][0]), str(found[0][1])))
+            continue
+        for other, _ in good[1:]:
+            why = difference(good[0][0], other)
+            if why:
+                raise Conflict(f"{rel} is in {good[0][0]} and {other}, and they are not "
+                               f"the same run ({why} differ); remove or rename one")
+        frames.append(good[0][1])
     df = (pd.concat(frames, ignore_index=True) if frames
           else pd.DataFrame(columns=ALL_COLUMNS))
     return df, skipped
@@ -192,19 +233,30 @@ class NoRuns(Exception):
     """Nothing to build tables or figures from."""
 
 
-def load(source: Path) -> tuple[pd.DataFrame, list[Skipped]]:
-    """The tidy frame from a folder of runs (see :func:`collect`) or from a ``runs.csv``
-    written earlier. Raises :class:`NoRuns` when there is not a single finished run, so a
-    typo in the path never overwrites the committed results with empty tables."""
-    source = Path(source)
+def load(source) -> tuple[pd.DataFrame, list[Skipped]]:
+    """The tidy frame from folders of runs (one or several, see :func:`collect`) or from
+    a ``runs.csv`` written earlier. Raises :class:`NoRuns` when there is not a single
+    finished run, so a typo in the path never overwrites the committed results with
+    empty tables."""
+    sources = [Path(source)] if isinstance(source, (str, Path)) else [Path(s) for s in source]
+    if len(sources) > 1 or (sources and sources[0].is_dir()):
+        missing = [s for s in sources if not s.is_dir()]
+        if missing:
+            raise NoRuns(f"{missing[0]} is not a folder of runs (several sources must all "
+                         "be folders)")
+        df, skipped = collect(sources)
+        if df.empty:
+            raise NoRuns(f"no finished run under {', '.join(map(str, sources))}"
+                         + (f" ({len(skipped)} skipped: {skipped[0].run}: "
+                            f"{skipped[0].reason} ...)" if skipped else ""))
+        return df, skipped
+    source = sources[0]
     if source.is_file():
         df = pd.read_csv(source)
         missing = set(COLUMNS) - set(df.columns)
         if missing:
             raise NoRuns(f"{source} is not a runs.csv: it lacks {sorted(missing)}")
         df, skipped = _fill_display(df), []
-    elif source.is_dir():
-        df, skipped = collect(source)
     else:
         raise NoRuns(f"{source} does not exist: train first (python train.py ...) or "
                      "read the committed aggregate with RUNS=results/runs.csv")
@@ -215,12 +267,37 @@ def load(source: Path) -> tuple[pd.DataFrame, list[Skipped]]:
     return df, skipped
 
 
-def load_for_cli(source: Path, command: str) -> tuple[pd.DataFrame, list[Skipped]]:
+# where the runs are when no source is named: the run folders and the archive
+DEFAULT_SOURCES = (Path("outputs"), Path("results/runs"))
+
+
+def run_file(run: Path, name: str) -> Path | None:
+    """A run's file ``name``, or its archived ``name.gz`` (thinned, ``make archive``):
+    in the folder ``run``, else, for a folder under ``outputs/``, in its archive copy
+    under ``results/runs/``; None when neither has it."""
+    run = Path(run)
+    places = [run]
+    if "outputs" in run.parts:
+        i = run.parts.index("outputs")
+        places.append(Path(*run.parts[:i], *DEFAULT_SOURCES[1].parts, *run.parts[i + 1:]))
+    for place in places:
+        for found in (place / name, place / f"{name}.gz"):
+            if found.exists():
+                return found
+    return None
+
+
+def default_sources() -> list[Path]:
+    """The default sources that exist, or the committed aggregate when none does."""
+    return [p for p in DEFAULT_SOURCES if p.is_dir()] or [Path("results/runs.csv")]
+
+
+def load_for_cli(source, command: str) -> tuple[pd.DataFrame, list[Skipped]]:
     """:func:`load` for the ``make tables`` / ``make figures`` CLIs: each skipped run on
     stderr, and no finished run stops the command before it writes anything."""
     try:
         df, skipped = load(source)
-    except NoRuns as e:
+    except (NoRuns, Conflict) as e:
         sys.exit(f"{command}: {e}; nothing written")
     for s in skipped:
         print(f"skipped {s.run}: {s.reason}", file=sys.stderr)

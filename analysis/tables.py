@@ -22,7 +22,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from analysis.collect import default_label, domain_display, load_for_cli
+from analysis.collect import default_label, default_sources, domain_display, load_for_cli
 from analysis.paper_values import DOMAINS, paper_value
 from analysis.stats import (area_under_curve, best_performance, bold, final_performance,
                             steps_to_threshold)
@@ -310,21 +310,27 @@ def write_tables(df: pd.DataFrame, skipped, out: Path, command: str) -> list[Pat
 
 def main(argv=None) -> list[Path]:
     ap = argparse.ArgumentParser(description="Rebuild the paper's tables from run folders.")
-    ap.add_argument("--runs", type=Path, default=Path("outputs"),
-                    help="a folder of run folders, or a runs.csv written earlier")
+    ap.add_argument("--runs", type=Path, nargs="+", default=None,
+                    help="folders of run folders (a run in two of them counts once), or a "
+                         "runs.csv written earlier; default: outputs and results/runs")
     ap.add_argument("--out", type=Path, default=Path("results"))
     args = ap.parse_args(argv)
+    named = args.runs is not None
+    args.runs = args.runs or default_sources()
     df, skipped = load_for_cli(args.runs, "make tables")
     args.out.mkdir(parents=True, exist_ok=True)
-    if args.runs.is_dir():  # a runs.csv given as the source is left as it is
+    if args.runs[0].is_dir():  # a runs.csv given as the source is left as it is
         df.to_csv(args.out / "runs.csv", index=False)
-    command = "make tables" + (f" RUNS={args.runs}" if args.runs != Path("outputs") else "")
+    shown = " ".join(map(str, args.runs))
+    command = "make tables" + ((f" RUNS={shown}" if len(args.runs) == 1 else f' RUNS="{shown}"')
+                               if named else "")
     written = write_tables(df, skipped, args.out, command)
     from analysis.aggregate import aggregate_table
     agg = args.out / "tables" / "aggregate.md"
     agg.write_text(aggregate_table(df, command, lambda m, d: not not_applicable(m, d)))
     written.append(agg)
-    print(f"{df.run.nunique()} runs from {args.runs}, {len(skipped)} skipped -> "
+    print(f"{df.run.nunique()} runs from {' and '.join(map(str, args.runs))}, "
+          f"{len(skipped)} skipped -> "
           f"{len(written)} table files in {args.out / 'tables'}")
     return written
 

@@ -17,6 +17,8 @@ from pathlib import Path
 
 os.environ.setdefault("MUJOCO_GL", "disable")  # nothing renders on a headless machine
 
+from envs._task import BatchPolicy, play, pool_key  # noqa: E402, F401 (BatchPolicy: public)
+
 # name -> (module, constructor, fixed keyword arguments); the module's ``evaluate`` is
 # the domain's metric. A domain from outside this package: :func:`register`.
 DOMAINS = {
@@ -75,10 +77,11 @@ def make(name: str, **overrides):
     return getattr(importlib.import_module(module), cls)(**{**fixed, **overrides})
 
 
-def success_rate(env, policy, episodes: int, seed: int = 0) -> dict:
-    """The share of ``episodes`` of ``policy`` on the env's task that end in success."""
-    from envs._task import rollout
-    wins = [float(rollout(env, policy, seed + k)["success"]) for k in range(episodes)]
+def success_rate(make_env, policy, episodes: int, seed: int = 0, key=None) -> dict:
+    """The share of ``episodes`` of ``policy`` on the task of the env ``make_env()``
+    builds that end in success (``key``: :func:`envs._task.play`'s)."""
+    runs = play(make_env, policy, [seed + k for k in range(episodes)], key=key)
+    wins = [float(r["success"]) for r in runs]
     rate = sum(wins) / episodes
     return {"metric": rate, "success": rate, "episodes": episodes}
 
@@ -86,13 +89,16 @@ def success_rate(env, policy, episodes: int, seed: int = 0) -> dict:
 def evaluate(name: str, policy, episodes: int, seed: int = 0, **overrides) -> dict:
     """The paper's metric for ``name`` on its target task, by the domain's own protocol
     (from the grid world's designated start, from uniform starts in the mazes, HFO's and
-    predator-prey's target task): ``policy`` maps one observation to one action.
+    predator-prey's target task): ``policy`` maps one observation to one action, or,
+    wrapped in :class:`BatchPolicy`, a batch of them to a batch of actions: its
+    episodes then run side by side, one policy call per step.
     Returns ``{"metric": float, "episodes": n, ...}``; deterministic for a given seed."""
     _check_name(name)
     if name in _ADDED:
         fn = _ADDED[name][1]
         if fn is None:
-            return success_rate(make(name, **overrides), policy, episodes, seed)
+            return success_rate(lambda: make(name, **overrides), policy, episodes, seed,
+                                pool_key(name, **overrides))
         return _resolve(fn)(policy, episodes=episodes, seed=seed, **overrides)
     module, _, fixed = DOMAINS[name]
     fn = importlib.import_module(module).evaluate

@@ -132,5 +132,7 @@ class AntMaze(StartStates, gym.Env):
 
 
 def evaluate(policy, episodes: int = 10, seed: int = 0, **env_kwargs) -> dict:
+    from envs._task import pool_key
     from envs.maze import evaluate_maze
-    return evaluate_maze(AntMaze(**env_kwargs), policy, episodes, seed)
+    return evaluate_maze(lambda: AntMaze(**env_kwargs), policy, episodes, seed,
+                         pool_key("ant_maze", **env_kwargs))

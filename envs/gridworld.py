@@ -26,7 +26,7 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
-from envs._task import check_task, rollout
+from envs._task import check_task, play, pool_key
 
 DEFAULT_LAYOUT = (
     "T.P.....",
@@ -176,9 +176,12 @@ class GridWorldMaze(gym.Env):
 def evaluate(policy, episodes: int = 1, seed: int = 0, **env_kwargs) -> dict:
     """Success and return from the designated start; the paper's tables report the
     probability of solving the maze, so ``metric`` is the success rate."""
-    env = GridWorldMaze(**env_kwargs)
-    env.set_task({"start_cell": env.target_start})
-    runs = [rollout(env, policy, seed + k) for k in range(episodes)]
+    def make():
+        env = GridWorldMaze(**env_kwargs)
+        env.set_task({"start_cell": env.target_start})
+        return env
+    runs = play(make, policy, [seed + k for k in range(episodes)],
+                key=pool_key("gridworld", **env_kwargs))
     returns = [r["return"] for r in runs]
     successes = [float(r["success"]) for r in runs]
     return {"metric": float(np.mean(successes)), "return": float(np.mean(returns)),

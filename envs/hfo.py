@@ -42,7 +42,7 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
-from envs._task import rollout
+from envs._task import play, pool_key
 from envs.hfo_task import (ACTIONS, DEFAULT_TASK, DRIBBLE, GO_TO_BALL,  # noqa: F401
                            MAX_CYCLES, MOVE, N_ACTIONS, N_FEATURES, PASS, SHOOT,
                            UNTOUCHED_CYCLES, update_task)
@@ -351,8 +351,12 @@ class HFO(gym.Env):
 
 def evaluate(policy, episodes: int = 100, seed: int = 0, **env_kwargs) -> dict:
     """The goal probability on the target task."""
-    env = make(**env_kwargs)  # on its own task, HFO's default trial: the target
-    goals = [float(rollout(env, policy, seed + k)["success"]) for k in range(episodes)]
+    # on its own task, HFO's default trial: the target; the real server's trials one
+    # after another (each env is a server process)
+    runs = play(lambda: make(**env_kwargs), policy, [seed + k for k in range(episodes)],
+                key=pool_key("hfo", **env_kwargs),
+                at_once=1 if env_kwargs.get("backend") == "real" else None)
+    goals = [float(r["success"]) for r in runs]
     return {"metric": float(np.mean(goals)), "goal": float(np.mean(goals)), "episodes": episodes}
 
 

@@ -38,7 +38,7 @@ import mujoco
 import numpy as np
 from gymnasium import spaces
 
-from envs._task import check_task, rollout
+from envs._task import check_task, eval_envs, play, pool_key
 
 # Row 0 at the top (see the module docstring).
 G_MAZE = (
@@ -353,16 +353,18 @@ class MujocoMaze(StartStates, gym.Env):
         return self._renderer.render()
 
 
-def evaluate_maze(env, policy, episodes: int = 30, seed: int = 0) -> dict:
-    """Success rate from starts drawn uniformly over the free space (as in RCG)."""
+def evaluate_maze(make_env, policy, episodes: int = 30, seed: int = 0, key=None) -> dict:
+    """Success rate from starts drawn uniformly over the free space (as in RCG), of the
+    maze env ``make_env()`` builds (``key``: :func:`envs._task.play`'s)."""
     rng = np.random.default_rng(seed)
-    successes = []
-    for k in range(episodes):
-        env.unwrapped.set_task({"start_pos": tuple(env.unwrapped.sample_uniform_start(rng))})
-        successes.append(float(rollout(env, policy, seed + k)["success"]))
+    maze = eval_envs(make_env, key, 1)[0].unwrapped
+    starts = [{"start_pos": tuple(maze.sample_uniform_start(rng))} for _ in range(episodes)]
+    runs = play(make_env, policy, [seed + k for k in range(episodes)], starts, key=key)
+    successes = [float(r["success"]) for r in runs]
     return {"metric": float(np.mean(successes)), "success": float(np.mean(successes)),
             "episodes": episodes}
 
 
 def evaluate(policy, episodes: int = 30, seed: int = 0, **env_kwargs) -> dict:
-    return evaluate_maze(MujocoMaze(**env_kwargs), policy, episodes, seed)
+    return evaluate_maze(lambda: MujocoMaze(**env_kwargs), policy, episodes, seed,
+                         pool_key("maze", **env_kwargs))

@@ -20,7 +20,7 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
-from envs._task import check_task, rollout
+from envs._task import check_task, play, pool_key
 
 MOVES = np.array([(-1, 0), (1, 0), (0, -1), (0, 1)])
 
@@ -113,7 +113,9 @@ class PredatorPrey(gym.Env):
 
 def evaluate(policy, episodes: int = 10, seed: int = 0, **env_kwargs) -> dict:
     """Survival time (episode length) on the target task."""
-    env = PredatorPrey(**env_kwargs)  # on its own task, the target
-    lengths = [rollout(env, policy, seed + k)["length"] for k in range(episodes)]
+    runs = play(lambda: PredatorPrey(**env_kwargs),  # on its own task, the target
+                policy, [seed + k for k in range(episodes)],
+                key=pool_key("predator_prey", **env_kwargs))
+    lengths = [r["length"] for r in runs]
     return {"metric": float(np.mean(lengths)), "survival": float(np.mean(lengths)),
             "episodes": episodes}

@@ -102,7 +102,12 @@ class Evaluator:
     ``domain.eval.deterministic`` picks the policy's mode (its greedy action) or its own
     stochastic actions. Stochastic actions are drawn from torch's global generator, so
     the evaluation forks it: it runs on a generator seeded from the run's eval seed and
-    the step, and training's random stream continues as if no evaluation had run."""
+    the step, and training's random stream continues as if no evaluation had run. The
+    episodes run side by side, one ``predict`` per step for all of them
+    (``envs.BatchPolicy``; docs/design.md, "Evaluation"); ``batched = False`` plays
+    them one after another, as before (``scripts/bench_eval.py`` times the two)."""
+
+    batched = True
 
     def __init__(self, cfg: DictConfig):
         self.domain = cfg.domain.name
@@ -114,8 +119,9 @@ class Evaluator:
     def __call__(self, model) -> dict:
         import torch
 
-        def policy(obs):
+        def predict(obs):
             return model.predict(obs, deterministic=self.deterministic)[0]
+        policy = envs.BatchPolicy(predict) if self.batched else predict
         torch_seed = int(np.random.SeedSequence([self.seed, int(model.num_timesteps)])
                          .generate_state(1)[0])
         with torch.random.fork_rng(devices=[]):

@@ -4,8 +4,11 @@
     python scripts/archive.py --restore       # results/runs/ -> outputs/ (a fresh machine)
 
 The archive holds each run's small files: ``config.yaml``, ``meta.json``, ``eval.csv``
-and RCG's ``rcg.csv`` / HTS-CR's ``hts_cr_search.csv`` (no checkpoints, models or
-per-episode logs). Finished runs are archived; so is an unfinished HTS-CR search, with
+and RCG's ``rcg.csv`` / HTS-CR's ``hts_cr_search.csv``, and, thinned and gzipped, its
+per-episode ``curriculum.csv`` and a teacher's ``teacher.csv`` (no checkpoints or
+models): ``curriculum.csv.gz`` keeps the columns the scripts read (``THIN``) at 4
+significant digits, about 300 kB for a 1M-step grid-world run of 74k episodes, 70 kB
+for a point-maze run. Finished runs are archived; so is an unfinished HTS-CR search, with
 the scores it has finished (each scoring run's config, meta and evaluation, and its
 tie-break, the mean training performance on the target, written into its meta), so a
 relaunch elsewhere continues the search instead of starting it again. Restoring copies
@@ -23,6 +26,10 @@ from pathlib import Path
 
 KEEP = ("config.yaml", "meta.json", "eval.csv", "rcg.csv", "hts_cr_search.csv")
 SUB_KEEP = ("config.yaml", "meta.json", "eval.csv")
+# per-episode logs of a finished run -> the columns kept (None: all), gzipped
+THIN = {"curriculum.csv": ["step", "worker", "complexity", "performance"],
+        "teacher.csv": None}
+DIGITS = "%.4g"
 
 
 def _status(run: Path) -> str | None:
@@ -44,6 +51,21 @@ def _copy(src: Path, dst: Path, names) -> int:
         if (src / name).exists():
             shutil.copy2(src / name, dst / name)
             size += (dst / name).stat().st_size
+    return size
+
+
+def _thin(src: Path, dst: Path) -> int:
+    """Each per-episode log of ``THIN`` in ``src``, its columns kept, to ``<name>.gz``."""
+    import pandas as pd
+    size = 0
+    for name, columns in THIN.items():
+        if not (src / name).exists():
+            continue
+        df = pd.read_csv(src / name)
+        out = dst / f"{name}.gz"
+        (df[columns] if columns else df).to_csv(out, index=False, float_format=DIGITS,
+                                                compression={"method": "gzip", "mtime": 0})
+        size += out.stat().st_size
     return size
 
 
@@ -71,6 +93,8 @@ def archive(src: Path, dst: Path) -> dict:
         if status != "finished" and not hts_cr:
             continue
         counts["bytes"] += _copy(run, dst / rel, KEEP)
+        if status == "finished":
+            counts["bytes"] += _thin(run, dst / rel)
         if hts_cr:
             counts["bytes"] += _archive_search(run, dst / rel)
         counts["finished" if status == "finished" else "searches"] += 1
@@ -101,8 +125,10 @@ def main(argv=None) -> dict:
               f"({c['present']} there already)")
     else:
         c = archive(args.outputs, args.archive)
+        total = sum(p.stat().st_size for p in args.archive.rglob("*") if p.is_file())
         print(f"archived {c['finished']} finished runs and {c['searches']} unfinished "
-              f"HTS-CR searches into {args.archive} ({c['bytes'] / 1e6:.1f} MB)")
+              f"HTS-CR searches into {args.archive} ({c['bytes'] / 1e6:.1f} MB written; "
+              f"the archive holds {total / 1e6:.1f} MB)")
     return c
 
 

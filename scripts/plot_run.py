@@ -4,6 +4,11 @@ fed the progression, and the evaluation on the target task beneath. A teacher's 
 map of the complexities it drew against env steps: its sampling distribution over time.
 
     python scripts/plot_run.py RUN_DIR [--out FILE.png] [--window 50]
+
+RUN_DIR is a run folder under ``outputs/`` or its copy in the archive ``results/runs/``
+(read from there when ``outputs/`` lacks it); the plot goes beside the run, under
+``outputs/`` for an archived one, so the archive holds only what ``make archive`` puts
+there.
 """
 
 from __future__ import annotations
@@ -31,10 +36,14 @@ def sampling_heatmap(cur: pd.DataFrame, worker: int, bins: int = 40, c_bins: int
 
 
 def plot_run(run: Path, out: Path | None = None, window: int = 50) -> Path:
+    from analysis.collect import DEFAULT_SOURCES, run_file
     run = Path(run)
-    cur = pd.read_csv(run / "curriculum.csv")
-    ev = pd.read_csv(run / "eval.csv") if (run / "eval.csv").exists() else None
-    teacher = (run / "teacher.csv").exists()
+    log = run_file(run, "curriculum.csv")
+    if log is None:
+        raise SystemExit(f"{run}: no curriculum.csv (or archived curriculum.csv.gz)")
+    cur = pd.read_csv(log)
+    ev = pd.read_csv(run_file(run, "eval.csv")) if run_file(run, "eval.csv") else None
+    teacher = run_file(run, "teacher.csv") is not None
     workers = sorted(cur.worker.unique())
     rows = 3 + (len(workers) if teacher else 0)
     fig, axes = plt.subplots(rows, 1, figsize=(9, 8 + 1.6 * (rows - 3)), sharex=True,
@@ -59,7 +68,14 @@ def plot_run(run: Path, out: Path | None = None, window: int = 50) -> Path:
             ax.pcolormesh(edges, c_edges, density, cmap="viridis", vmin=0, shading="flat")
             ax.set(ylabel=f"worker {w}: c drawn")
         axes[-1].set(xlabel="env steps")
-    out = Path(out) if out else run / "curriculum.png"
+    if out is None:
+        archive, parts = DEFAULT_SOURCES[1].parts, log.parent.parts
+        found = next((i for i in range(len(parts)) if parts[i:i + len(archive)] == archive), None)
+        here = log.parent if found is None else Path(
+            *parts[:found], DEFAULT_SOURCES[0], *parts[found + len(archive):])
+        here.mkdir(parents=True, exist_ok=True)
+        out = here / "curriculum.png"
+    out = Path(out)
     fig.savefig(out, dpi=110)
     plt.close(fig)
     return out

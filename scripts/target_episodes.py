@@ -6,6 +6,7 @@ reaches the target from one that reaches it and fails there. For RCG the complex
 the start's path distance over the target start's (``runner/rcg.py``).
 
     python scripts/target_episodes.py outputs/point_maze/*/seed=*
+    python scripts/target_episodes.py results/runs/point_maze/*/seed=*   # the archive
 """
 
 from __future__ import annotations
@@ -17,7 +18,8 @@ import pandas as pd
 
 
 def target_episodes(run: Path, at: float = 0.999) -> dict:
-    cur = pd.read_csv(Path(run) / "curriculum.csv")
+    from analysis.collect import run_file
+    cur = pd.read_csv(run_file(run, "curriculum.csv"))
     t = cur[cur.complexity >= at]
     return {"run": str(run), "episodes": len(cur), "max_complexity": float(cur.complexity.max()),
             "target_episodes": len(t),
@@ -27,9 +29,11 @@ def target_episodes(run: Path, at: float = 0.999) -> dict:
 
 def main(argv=None) -> pd.DataFrame:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("runs", nargs="+", type=Path, help="run folders (with curriculum.csv)")
+    ap.add_argument("runs", nargs="+", type=Path,
+                    help="run folders (with curriculum.csv), under outputs/ or archived")
     args = ap.parse_args(argv)
-    rows = [target_episodes(r) for r in args.runs if (r / "curriculum.csv").exists()]
+    from analysis.collect import run_file
+    rows = [target_episodes(r) for r in args.runs if run_file(r, "curriculum.csv")]
     if not rows:
         raise SystemExit("no curriculum.csv in the folders given")
     df = pd.DataFrame(rows).astype({"first_target_step": "Int64"})

@@ -209,3 +209,51 @@ def test_predator_prey_is_solvable_and_a_random_policy_dies_fast():
     random = [rollout(env, lambda obs: int(rng.integers(4)), seed=k)["length"]
               for k in range(50)]
     assert np.mean(random) < 50
+
+
+def _batched(policy, calls: list):
+    """``policy`` (one observation -> one action) as a batch policy that records the
+    size of each batch it gets."""
+    def act(batch):
+        calls.append(len(batch))
+        return [policy(obs) for obs in batch]
+    return envs.BatchPolicy(act)
+
+
+@pytest.mark.parametrize("domain, policy", [
+    ("gridworld", lambda obs: int(np.argmax(obs[:4]))),
+    ("predator_prey", None),  # the scripted policy
+    ("point_maze", lambda obs: np.tanh(-obs[:2] + obs[2:4])),
+    ("hfo", lambda obs: int(np.argmax(obs[:5]))),
+])
+def test_batched_evaluation_plays_the_same_episodes(domain, policy):
+    """Side by side, one call per step, every episode keeps its seed and start: a policy
+    that depends on the observation alone plays exactly the episodes it plays one after
+    another; the batch shrinks as episodes end."""
+    from envs.scripted import FleeAndForage
+    policy = policy or FleeAndForage()
+    episodes = 4 if domain == "predator_prey" else 6
+    sequential = envs.evaluate(domain, policy, episodes, seed=3)
+    calls: list = []
+    batched = envs.evaluate(domain, _batched(policy, calls), episodes, seed=3)
+    assert batched == sequential
+    assert calls[0] == episodes and calls == sorted(calls, reverse=True)
+    again = envs.evaluate(domain, _batched(policy, []), episodes, seed=3)  # kept envs
+    assert again == sequential
+
+
+def test_play_keeps_its_envs_per_key_and_checks_its_tasks():
+    from envs._task import play
+    built = []
+
+    def make():
+        built.append(GridWorldMaze())
+        return built[-1]
+    policy = envs.BatchPolicy(lambda batch: [LEFT] * len(batch))
+    play(make, policy, [0, 1, 2], key=("test", "pool"))
+    play(make, policy, [5, 6], key=("test", "pool"))
+    assert len(built) == 3
+    play(make, policy, [0, 1], at_once=1)  # no key: a new env for each, one at a time
+    assert len(built) == 5
+    with pytest.raises(ValueError, match="3 seeds but 2 tasks"):
+        play(make, policy, [0, 1, 2], [None, None])

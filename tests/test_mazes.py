@@ -111,8 +111,8 @@ def test_evaluation_is_deterministic_and_uses_uniform_starts(name):
     env = envs.make(name)
     follower["env"] = env
     from envs.maze import evaluate_maze
-    a = evaluate_maze(env, policy, episodes=6, seed=1)
-    b = evaluate_maze(env, policy, episodes=6, seed=1)
+    a = evaluate_maze(lambda: env, policy, episodes=6, seed=1)
+    b = evaluate_maze(lambda: env, policy, episodes=6, seed=1)
     assert a == b and a["metric"] == 1.0
     starts = [env.sample_uniform_start(np.random.default_rng(s)) for s in range(200)]
     cells = {env.layout.xy_cell(x) for x in starts}

@@ -1,0 +1,86 @@
+"""Batched against sequential evaluation, in one process: the wall time of one
+evaluation of an untrained PPO policy (the episodes run to the cap, the slow case) on
+each domain, one episode after another vs all side by side (one ``predict`` per step),
+alternated so machine noise hits both alike, and the wall time of a whole training run
+with each (default: a quick point-maze target-only run; the ratio of one run).
+
+    python scripts/bench_eval.py [--repeats 3] [--domains point_maze ant_maze]
+                                 [--run "domain=point_maze algorithm=target budget=quick"]
+                                 [--no-run]
+"""
+
+from __future__ import annotations
+
+import argparse
+import shlex
+import statistics
+import tempfile
+import time
+from pathlib import Path
+
+import torch
+from stable_baselines3 import PPO
+
+from runner.compose import compose
+from runner.ppo import Evaluator, build_venv, ppo_kwargs, worker_factories
+
+torch.set_num_threads(1)
+
+
+def timed(fn) -> float:
+    t0 = time.perf_counter()
+    fn()
+    return time.perf_counter() - t0
+
+
+def one_evaluation(domain: str, repeats: int) -> dict:
+    cfg = compose(f"domain={domain}", "algorithm=target", "workers=1")
+    venv = build_venv(cfg, worker_factories(cfg))
+    model = PPO("MlpPolicy", venv, device="cpu", seed=0, verbose=0, **ppo_kwargs(cfg))
+    evaluate = Evaluator(cfg)
+    times = {False: [], True: []}
+    metric = {}
+    for _ in range(repeats + 1):  # the first round builds the kept envs: not timed
+        for batched in (False, True):
+            evaluate.batched = batched
+            t = timed(lambda: metric.__setitem__(batched, evaluate(model)["metric"]))
+            times[batched].append(t)
+    venv.close()
+    seq, bat = (statistics.median(times[b][1:]) for b in (False, True))
+    return {"domain": domain, "episodes": evaluate.episodes, "sequential": seq,
+            "batched": bat, "metric": metric}
+
+
+def whole_run(overrides: list[str]) -> dict:
+    from runner.run import run
+    out = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        for batched in (False, True):
+            Evaluator.batched = batched
+            cfg = compose(*overrides, "progress_bar=false")
+            out[batched] = timed(lambda: run(cfg, Path(tmp) / str(batched), quiet=True))
+    Evaluator.batched = True
+    return out
+
+
+def main(argv=None) -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--domains", nargs="*", default=["gridworld", "point_maze", "ant_maze",
+                                                       "predator_prey", "hfo"])
+    ap.add_argument("--run", default="domain=point_maze algorithm=target budget=quick seed=0")
+    ap.add_argument("--no-run", action="store_true", help="skip the whole-run timing")
+    args = ap.parse_args(argv)
+    print(f"{'domain':<16}{'episodes':>9}{'sequential s':>14}{'batched s':>11}{'speed-up':>10}")
+    for domain in args.domains:
+        r = one_evaluation(domain, args.repeats)
+        print(f"{domain:<16}{r['episodes']:>9}{r['sequential']:>14.3f}{r['batched']:>11.3f}"
+              f"{r['sequential'] / r['batched']:>9.1f}x", flush=True)
+    if not args.no_run:
+        t = whole_run(shlex.split(args.run))
+        print(f"whole run ({args.run}): sequential {t[False]:.0f} s, batched {t[True]:.0f} s,"
+              f" speed-up {t[False] / t[True]:.2f}x")
+
+
+if __name__ == "__main__":
+    main()

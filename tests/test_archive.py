@@ -1,0 +1,112 @@
+"""``make archive``: finished runs' small files and thinned logs, read back with the run
+folders by the tables, figures and scripts; copies of a run combine, conflicts stop."""
+
+import gzip
+import json
+import shutil
+
+import pandas as pd
+import pytest
+
+from analysis import tables
+from analysis.collect import Conflict, collect, load, run_file
+from scripts.archive import THIN, archive
+from tests.test_analysis import fake_run, synthetic
+
+
+def with_curriculum(run, episodes: int = 40):
+    """A run folder given a per-episode log with every column a run writes."""
+    rows = [{"step": 25 * k, "worker": k % 4, "episode": k // 4 + 1, "worker_step": 5 * k,
+             "complexity": min(1.0, k / 30 + 1e-7), "mapped_complexity": k / 40,
+             "performance": 0.123456789 * k, "return": -k, "length": k % 7 + 1,
+             "task.start_distance": 1 + k % 3} for k in range(episodes)]
+    pd.DataFrame(rows).to_csv(run / "curriculum.csv", index=False)
+    return run
+
+
+def test_archive_keeps_small_files_and_a_thinned_gzipped_log(tmp_path):
+    run = with_curriculum(fake_run(tmp_path / "outputs", "gridworld", "friction_sampling", 0,
+                                   [0.0, 0.5, 1.0]))
+    (run / "model.zip").write_bytes(b"x" * 1000)
+    unfinished = fake_run(tmp_path / "outputs", "gridworld", "uniform", 0, [0.0],
+                          status="running")
+    with_curriculum(unfinished)
+    counts = archive(tmp_path / "outputs", tmp_path / "runs")
+    assert counts["finished"] == 1 and counts["searches"] == 0
+    kept = tmp_path / "runs/gridworld/friction_sampling/seed=0"
+    assert sorted(p.name for p in kept.iterdir()) == [
+        "config.yaml", "curriculum.csv.gz", "eval.csv", "meta.json"]
+    assert not (tmp_path / "runs/gridworld/uniform").exists()
+    thin = pd.read_csv(kept / "curriculum.csv.gz")
+    full = pd.read_csv(run / "curriculum.csv")
+    assert list(thin.columns) == THIN["curriculum.csv"]
+    assert (thin.step == full.step).all() and (thin.worker == full.worker).all()
+    assert (thin.performance - full.performance).abs().max() <= 1e-3 * full.performance.abs().max()
+    # made again, byte for byte the same file: git sees no change
+    before = (kept / "curriculum.csv.gz").read_bytes()
+    archive(tmp_path / "outputs", tmp_path / "runs")
+    assert (kept / "curriculum.csv.gz").read_bytes() == before
+    assert gzip.decompress(before).startswith(b"step,worker,complexity,performance\n")
+
+
+def test_scripts_read_an_archived_run_when_outputs_lacks_it(tmp_path, monkeypatch):
+    from scripts.plot_run import plot_run
+    from scripts.target_episodes import target_episodes
+    monkeypatch.chdir(tmp_path)
+    run = with_curriculum(fake_run(tmp_path / "outputs", "gridworld", "friction_sampling", 0,
+                                   [0.0, 0.5, 1.0]))
+    expected = target_episodes(run)
+    archive(tmp_path / "outputs", tmp_path / "results/runs")
+    shutil.rmtree(tmp_path / "outputs")
+    rel = "gridworld/friction_sampling/seed=0"
+    assert run_file(f"outputs/{rel}", "curriculum.csv") == \
+        tmp_path.joinpath("results/runs", rel, "curriculum.csv.gz").relative_to(tmp_path)
+    got = target_episodes(f"outputs/{rel}")  # the same, up to the 4 digits kept
+    assert {k: v for k, v in got.items() if k != "run"} == pytest.approx(
+        {k: v for k, v in expected.items() if k != "run"}, rel=1e-3)
+    png = plot_run(f"results/runs/{rel}")
+    assert png == tmp_path.joinpath("outputs", rel, "curriculum.png").relative_to(tmp_path)
+    assert png.exists() and not list((tmp_path / "results/runs").rglob("*.png"))
+
+
+def test_two_archives_from_different_machines_make_one_table(tmp_path):
+    synthetic(tmp_path / "all")
+    machines = {"m1": ("point_maze",), "m2": ("predator_prey",)}
+    for name, domains in machines.items():
+        for d in domains:
+            shutil.copytree(tmp_path / "all" / d, tmp_path / name / d)
+        archive(tmp_path / name, tmp_path / f"archive_{name}")
+    # and a run of m1 finished again on m2, the same run: it counts once
+    shutil.copytree(tmp_path / "m1/point_maze/target", tmp_path / "m2/point_maze/target")
+    archive(tmp_path / "m2", tmp_path / "archive_m2")
+    whole, _ = collect(tmp_path / "all")
+    both, skipped = load([tmp_path / "archive_m1", tmp_path / "archive_m2"])
+    assert skipped == [] and both.run.nunique() == whole.run.nunique() == 18
+    tables.main(["--runs", str(tmp_path / "all"), "--out", str(tmp_path / "one")])
+    tables.main(["--runs", str(tmp_path / "archive_m1"), str(tmp_path / "archive_m2"),
+                 "--out", str(tmp_path / "two")])
+    one = (tmp_path / "one/tables/sota.md").read_text()
+    two = (tmp_path / "two/tables/sota.md").read_text()
+    assert f'RUNS="{tmp_path / "archive_m1"} {tmp_path / "archive_m2"}"' in two
+    strip = lambda text: [ln for ln in text.splitlines() if "RUNS=" not in ln]  # noqa: E731
+    assert strip(one) == strip(two)
+
+
+@pytest.mark.parametrize("change", ["eval", "commit", "config"])
+def test_a_conflicting_copy_of_a_run_is_refused_by_name(tmp_path, change, capsys):
+    run = fake_run(tmp_path / "outputs", "point_maze", "friction_sampling", 0, [0.0, 0.5])
+    archive(tmp_path / "outputs", tmp_path / "runs")
+    if change == "eval":
+        (run / "eval.csv").write_text("step,metric,episodes\n0,0.0,10\n1000,0.6,10\n")
+    elif change == "commit":
+        (run / "meta.json").write_text(json.dumps({"status": "finished", "commit": "abc"}))
+    else:
+        (run / "config.yaml").write_text((run / "config.yaml").read_text()
+                                         .replace("seed: 0", "seed: 0\nworkers_note: 1"))
+    with pytest.raises(Conflict, match=r"point_maze/friction_sampling/seed=0 is in .* not the "
+                                       r"same run"):
+        collect([tmp_path / "outputs", tmp_path / "runs"])
+    with pytest.raises(SystemExit, match="make tables: .*seed=0.*nothing written"):
+        tables.main(["--runs", str(tmp_path / "outputs"), str(tmp_path / "runs"),
+                     "--out", str(tmp_path / "res")])
+    assert not (tmp_path / "res").exists()
