@@ -29,7 +29,29 @@ from curriculum._check import finite, positive
 from curriculum.progression import Progression, register
 
 
-class Teacher(Progression):
+class _HandsOut(Progression):
+    """The progression interface over a teacher (:meth:`_teacher`): ``complexity``
+    draws a c and remembers it for the running episode, ``update`` feeds that episode's
+    performance back at that c."""
+
+    _pending: float | None = None  # the c handed out for the running episode
+
+    def _teacher(self) -> "Teacher":
+        raise NotImplementedError
+
+    def complexity(self, t: int = 0) -> float:
+        self._check_t(t)
+        self._pending = self._teacher().draw()
+        return self._pending
+
+    def update(self, performance: float) -> None:
+        if self._pending is None:
+            raise ValueError("update() before complexity(): no c was handed out")
+        c, self._pending = self._pending, None
+        self._teacher().observe(c, performance)
+
+
+class Teacher(_HandsOut):
     """What both teachers share: the normalisation, the pending c, the seed, and a
     ``summary()`` of their state, which a run logs beside ``curriculum.csv``."""
 
@@ -43,7 +65,7 @@ class Teacher(Progression):
                 f"target_performance must be > initial_performance, got "
                 f"{self.target_performance!r} <= {self.initial_performance!r}")
         self._rng = np.random.default_rng(seed)
-        self._pending: float | None = None  # the c handed out for the running episode
+        self._pending = None
 
     @classmethod
     def from_config(cls, cfg, n_workers, seeds, *, initial_performance, target_performance,
@@ -71,16 +93,8 @@ class Teacher(Progression):
         """An episode at ``c`` ended with ``performance`` (the domain's units)."""
         self._observe(float(c), self.normalise(performance))
 
-    def complexity(self, t: int = 0) -> float:
-        self._check_t(t)
-        self._pending = self.draw()
-        return self._pending
-
-    def update(self, performance: float) -> None:
-        if self._pending is None:
-            raise ValueError("update() before complexity(): no c was handed out")
-        c, self._pending = self._pending, None
-        self.observe(c, performance)
+    def _teacher(self) -> "Teacher":
+        return self
 
     def _sample(self) -> float:
         raise NotImplementedError
@@ -211,7 +225,7 @@ class ALPGMM(Teacher):
         self._cbuf, self._cbuf_n = None, 0
 
 
-class SharedTeacher(Progression):
+class SharedTeacher(_HandsOut):
     """A worker's handle on a teacher shared by every worker of a run: it draws from the
     shared teacher and feeds it its own episodes, so the teacher learns from all of them.
     The workers must live in one process (``vec_env: dummy``), where they hold the same
@@ -219,19 +233,11 @@ class SharedTeacher(Progression):
 
     def __init__(self, teacher: Teacher):
         self.teacher = teacher
-        self._pending: float | None = None
+        self._pending = None
         self.SUMMARY_FIELDS = teacher.SUMMARY_FIELDS
 
-    def complexity(self, t: int = 0) -> float:
-        self._check_t(t)
-        self._pending = self.teacher.draw()
-        return self._pending
-
-    def update(self, performance: float) -> None:
-        if self._pending is None:
-            raise ValueError("update() before complexity(): no c was handed out")
-        c, self._pending = self._pending, None
-        self.teacher.observe(c, performance)
+    def _teacher(self) -> Teacher:
+        return self.teacher
 
     def summary(self) -> dict:
         return self.teacher.summary()

@@ -73,10 +73,11 @@ def build_venv(cfg: DictConfig, fns, normalize_from: Path | None = None):
         venv = SubprocVecEnv(fns, start_method="forkserver")
     else:
         venv = DummyVecEnv(fns)
-    if cfg.algo.normalize_reward:
+    algo = ppo_settings(cfg)  # the domain's own discount, where it sets one
+    if algo["normalize_reward"]:
         if normalize_from is not None and normalize_from.exists():
             return VecNormalize.load(str(normalize_from), venv)
-        venv = VecNormalize(venv, norm_obs=False, norm_reward=True, gamma=cfg.algo.gamma)
+        venv = VecNormalize(venv, norm_obs=False, norm_reward=True, gamma=algo["gamma"])
     return venv
 
 

@@ -253,12 +253,20 @@ def test_every_parameter_a_run_builds_with_is_in_its_config(compose_cfg, tmp_pat
 
 
 def test_a_domain_can_train_with_a_small_cnn(compose_cfg, tmp_path):
+    """Predator-prey's own PPO (docs/design.md, "PPO"): the CNN, and γ 0.95 for PPO and
+    for the reward normaliser alike."""
     cfg = compose_cfg("domain=predator_prey", "algorithm=target", "budget=smoke",
-                      "+domain.ppo.features_extractor={name: small_cnn, features_dim: 32}")
+                      "domain.ppo.features_extractor={name: small_cnn, features_dim: 32}")
     run(cfg, tmp_path / "r", quiet=True)
     from stable_baselines3 import PPO
+
+    from runner.ppo import build_venv, worker_factories
     model = PPO.load(tmp_path / "r/model.zip", device="cpu")
     assert type(model.policy.features_extractor).__name__ == "SmallCNN"
+    assert model.gamma == 0.95 and cfg.algo.gamma == 0.99
+    venv = build_venv(cfg, worker_factories(cfg))
+    assert venv.gamma == 0.95
+    venv.close()
     with pytest.raises(ConfigError) as e:
         validate(compose_cfg("algo.features_extractor={name: big_cnn}"))
     assert str(e.value) == ("config error: algo.features_extractor={'name': 'big_cnn'} is "
