@@ -188,7 +188,7 @@ def difference(a: Path, b: Path) -> str | None:
     when they are the same run; the thinned logs of an archive are not compared."""
     def commit(p):
         try:
-            return json.loads((p / "meta.json").read_text()).get("commit")
+            return json.loads((p / "meta.json").read_text()).get("git_commit")
         except (OSError, json.JSONDecodeError):
             return None
     if commit(a) != commit(b):

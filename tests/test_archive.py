@@ -99,7 +99,7 @@ def test_a_conflicting_copy_of_a_run_is_refused_by_name(tmp_path, change, capsys
     if change == "eval":
         (run / "eval.csv").write_text("step,metric,episodes\n0,0.0,10\n1000,0.6,10\n")
     elif change == "commit":
-        (run / "meta.json").write_text(json.dumps({"status": "finished", "commit": "abc"}))
+        (run / "meta.json").write_text(json.dumps({"status": "finished", "git_commit": "abc"}))
     else:
         (run / "config.yaml").write_text((run / "config.yaml").read_text()
                                          .replace("seed: 0", "seed: 0\nworkers_note: 1"))
