@@ -3,8 +3,8 @@ al. 2021 ("Deep RL at the edge of the statistical precipice"), on scipy.
 
 A run's score is its value in the tables (its best evaluation; HTS-CR's final one)
 normalised to [0, 1]: rates (unit %) as they are, another unit through its domain's
-``table.range: [low, high]`` (predator-prey's needs the random policy's survival on the
-target, measured once it learns; until then such a domain is left out and named).
+``table.range: [low, high]`` (predator-prey: a random policy's survival on the target
+to the episode cap, 9.41 to 1000); a domain without one is left out and named.
 Aggregated over the domains where every aggregated method has runs:
 
 - the interquartile mean (IQM) of all runs' scores, with a stratified bootstrap 95% CI

@@ -30,15 +30,16 @@ HELD = {"gridworld", "predator_prey", "hfo"}   # held by the env; the mazes: zer
 EXACT = {"gridworld", "point_maze", "directional_point_maze", "ant_maze", "hfo"}
 
 
-def measure(domain: str, agent: str = "still", episodes: int = 100, seed: int = 0):
-    """``(mean, half-width, n)`` of the performance at c = 0 of ``agent`` (``still`` or
-    ``random``) over ``episodes`` episodes."""
+def measure(domain: str, agent: str = "still", episodes: int = 100, seed: int = 0,
+            c: float = 0.0):
+    """``(mean, half-width, n)`` of the performance at complexity ``c`` (friction's
+    window: 0) of ``agent`` (``still`` or ``random``) over ``episodes`` episodes."""
     cfg = envs.domain_config(domain)
     kwargs = dict(cfg.env)
     if agent == "still" and domain in HELD:
         kwargs["hold_agent"] = True
     env = envs.make(domain, **kwargs)
-    env.set_task(envs.domain_mapping(domain)(0.0))
+    env.set_task(envs.domain_mapping(domain)(c))
     perf = get_performance(cfg.performance)
     space = env.action_space
     space.seed(seed)
@@ -65,14 +66,19 @@ def main(argv=None) -> dict:
     ap.add_argument("--domains", nargs="+", default=list(envs.BUILT_IN))
     ap.add_argument("--episodes", type=int, default=100,
                     help="episodes per measurement (1 where no-action episodes are exact)")
+    ap.add_argument("--c", type=float, default=0.0,
+                    help="the complexity measured at (1: the target task, where predator-prey's "
+                         "random survival is the low end of its table.range)")
     args = ap.parse_args(argv)
     out = {}
+    print(f"at c = {args.c:g}")
     print(f"{'domain':<24}{'no action':>18}{'random policy':>20}{'configured':>12}  target")
     for d in args.domains:
         cfg = envs.domain_config(d)
         n_still = 1 if d in EXACT else args.episodes
-        still = measure(d, "still", n_still)
-        rand = measure(d, "random", args.episodes if d != "ant_maze" else min(args.episodes, 10))
+        still = measure(d, "still", n_still, c=args.c)
+        rand = measure(d, "random", args.episodes if d != "ant_maze" else min(args.episodes, 10),
+                       c=args.c)
         out[d] = {"still": still, "random": rand}
 
         def fmt(v):

@@ -1,6 +1,13 @@
 # Predator-prey (docs/design.md, "Domains").
 name: predator_prey
-table: {label: Pred. Prey, unit: steps, order: 6}   # display only; % = a rate x 100
+table:                        # display only; % = a rate x 100
+  label: Pred. Prey
+  unit: steps
+  order: 6
+  range: [9.41, 1000]         # the cross-domain aggregate's [0, 1]: a random policy's mean
+                              # survival on the target (9.41 +- 0.92, 100 episodes:
+                              # python scripts/initial_performance.py --domains predator_prey --c 1)
+                              # to the episode cap
 bench: {steps: 50000, target: 50000}   # make bench: random-action steps, target steps/s (2 cores)
 env: {}
 mapping:
