@@ -32,8 +32,11 @@ def budget(mean: pd.Series, cap: int, factor: float = 2.0, share: float = 0.9,
                 "why": "Uniform's final level is not above its first evaluation: the cap"}
     reached = int(mean.index[(mean >= share * final).to_numpy().argmax()])
     quick = int(math.ceil(factor * reached / round_to) * round_to)
+    why = f"{factor:g} x the first step at {share:.0%} of the final level"
+    if quick > cap:
+        why += f" ({quick:,}) is past the calibration's length: the cap"
     return {"final": final, "first": first, "reached": reached, "quick": min(quick, cap),
-            "why": f"{factor:g} x the first step at {share:.0%} of the final level"}
+            "why": why}
 
 
 def main(argv=None) -> dict:

@@ -23,7 +23,9 @@ calibration:                  # Uniform's long runs that set budgets.quick (conf
   eval_every: 50000
 budgets:                      # total env steps per run, by budget (conf/budget/)
   smoke: 4096
-  quick: 1000000
+  quick: 2700000              # the calibration rule (docs/design.md, "Budgets"): Uniform's mean
+                                # (seeds 100-102, 3M each) first reaches 90% of its final 1.000
+                                # at 1,331,200 steps: scripts/calibrate_budget.py
   paper: 5000000
 ppo: {}                       # overrides of conf/algo/ppo.yaml for this domain
 rcg:
