@@ -32,6 +32,9 @@ calibration:                  # Uniform's long runs that set budgets.quick (conf
   eval_every: 20000
 budgets:
   smoke: 1024
-  quick: 300000
+  quick: 1000000              # the calibration rule (docs/design.md, "Budgets"): Uniform's mean
+                                # (seeds 100-102, 1M each) first reaches 90% of its final 0.542
+                                # at 525,824 steps; twice that is past the calibration's 1M,
+                                # the cap: scripts/calibrate_budget.py
   paper: 3000000
 ppo: {}
