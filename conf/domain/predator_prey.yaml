@@ -42,6 +42,7 @@ ppo:                          # overrides of conf/algo/ppo.yaml for this domain,
                               # easiest task, seed 1234, 200k steps, training episode length
                               # over the five 40k fifths: MLP 0.99 22.8 -> 19.4, MLP 0.95
                               # 24.0 -> 25.7, CNN 0.99 23.3 -> 23.7, CNN 0.95 23.3 -> 32.5,
-                              # CNN 0.9 22.3 -> 29.5
-  gamma: 0.95                 # at 0.99 a catch that kills is worth -100 whenever it comes
+                              # CNN 0.9 22.5 -> 184.5 (results/calibration/predator_prey_ppo/)
+  gamma: 0.95                 # at 0.99 a catch that kills is worth -100 whenever it comes;
+                              # 0.95 or 0.9: being measured on the target (docs/design.md, "PPO")
   features_extractor: {name: small_cnn, features_dim: 128}   # the 3 x 11 x 11 grid
