@@ -44,5 +44,6 @@ ppo:                          # overrides of conf/algo/ppo.yaml for this domain,
                               # 24.0 -> 25.7, CNN 0.99 23.3 -> 23.7, CNN 0.95 23.3 -> 32.5,
                               # CNN 0.9 22.5 -> 184.5 (results/calibration/predator_prey_ppo/)
   gamma: 0.95                 # at 0.99 a catch that kills is worth -100 whenever it comes;
-                              # 0.95 or 0.9: being measured on the target (docs/design.md, "PPO")
+                              # 0.9, faster at the easiest task, is no better for target-only
+                              # PPO on the target (500k: 87.4 vs 96.7 steps; docs/design.md)
   features_extractor: {name: small_cnn, features_dim: 128}   # the 3 x 11 x 11 grid

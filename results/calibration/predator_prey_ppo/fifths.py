@@ -5,7 +5,7 @@ length over the five fifths of its steps, and its evaluations on the target.
 
 The runs (seed 1234; ``easiest_*``: the easiest task fixed, 200k steps):
     python train.py domain=predator_prey algorithm=target +progression.value=0.0 total_steps=200000 eval_every=50000 seed=1234 algo.gamma=<g> [algo.features_extractor={name:small_cnn,features_dim:128}]
-``target_500k`` / ``friction_500k``: ``python train.py domain=predator_prey algorithm=<target|friction> seed=1234 budget=quick`` at the quick budget of then (500k), with γ 0.95 and the CNN.
+``target_500k`` / ``friction_500k``: ``python train.py domain=predator_prey algorithm=<target|friction> seed=1234 budget=quick`` at the quick budget of then (500k), with γ 0.95 and the CNN; ``*_g0.9``: the same with ``total_steps=500000 domain.ppo.gamma=0.9``.
 """
 from pathlib import Path
 
