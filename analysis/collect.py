@@ -245,23 +245,17 @@ def load(source) -> tuple[pd.DataFrame, list[Skipped]]:
             raise NoRuns(f"{missing[0]} is not a folder of runs (several sources must all "
                          "be folders)")
         df, skipped = collect(sources)
-        if df.empty:
-            raise NoRuns(f"no finished run under {', '.join(map(str, sources))}"
-                         + (f" ({len(skipped)} skipped: {skipped[0].run}: "
-                            f"{skipped[0].reason} ...)" if skipped else ""))
-        return df, skipped
-    source = sources[0]
-    if source.is_file():
-        df = pd.read_csv(source)
+    elif sources[0].is_file():
+        df = pd.read_csv(sources[0])
         missing = set(COLUMNS) - set(df.columns)
         if missing:
-            raise NoRuns(f"{source} is not a runs.csv: it lacks {sorted(missing)}")
+            raise NoRuns(f"{sources[0]} is not a runs.csv: it lacks {sorted(missing)}")
         df, skipped = _fill_display(df), []
     else:
-        raise NoRuns(f"{source} does not exist: train first (python train.py ...) or "
+        raise NoRuns(f"{sources[0]} does not exist: train first (python train.py ...) or "
                      "read the committed aggregate with RUNS=results/runs.csv")
     if df.empty:
-        raise NoRuns(f"no finished run under {source}"
+        raise NoRuns(f"no finished run under {', '.join(map(str, sources))}"
                      + (f" ({len(skipped)} skipped: {skipped[0].run}: {skipped[0].reason} ...)"
                         if skipped else ""))
     return df, skipped
@@ -271,16 +265,24 @@ def load(source) -> tuple[pd.DataFrame, list[Skipped]]:
 DEFAULT_SOURCES = (Path("outputs"), Path("results/runs"))
 
 
+def twin(path: Path, under: Path, to: Path) -> Path | None:
+    """``path`` with the folder ``under`` in it replaced by ``to`` (a run folder's copy
+    in the archive, or an archived run's place under ``outputs/``), or None where
+    ``path`` does not lie under such a folder."""
+    parts, sub = Path(path).parts, Path(under).parts
+    for i in range(len(parts) - len(sub) + 1):
+        if parts[i:i + len(sub)] == sub:
+            return Path(*parts[:i], *Path(to).parts, *parts[i + len(sub):])
+    return None
+
+
 def run_file(run: Path, name: str) -> Path | None:
     """A run's file ``name``, or its archived ``name.gz`` (thinned, ``make archive``):
     in the folder ``run``, else, for a folder under ``outputs/``, in its archive copy
     under ``results/runs/``; None when neither has it."""
     run = Path(run)
-    places = [run]
-    if "outputs" in run.parts:
-        i = run.parts.index("outputs")
-        places.append(Path(*run.parts[:i], *DEFAULT_SOURCES[1].parts, *run.parts[i + 1:]))
-    for place in places:
+    places = [run, twin(run, *DEFAULT_SOURCES)]
+    for place in filter(None, places):
         for found in (place / name, place / f"{name}.gz"):
             if found.exists():
                 return found

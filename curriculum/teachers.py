@@ -65,7 +65,6 @@ class Teacher(_HandsOut):
                 f"target_performance must be > initial_performance, got "
                 f"{self.target_performance!r} <= {self.initial_performance!r}")
         self._rng = np.random.default_rng(seed)
-        self._pending = None
 
     @classmethod
     def from_config(cls, cfg, n_workers, seeds, *, initial_performance, target_performance,
@@ -233,7 +232,6 @@ class SharedTeacher(_HandsOut):
 
     def __init__(self, teacher: Teacher):
         self.teacher = teacher
-        self._pending = None
         self.SUMMARY_FIELDS = teacher.SUMMARY_FIELDS
 
     def _teacher(self) -> Teacher:

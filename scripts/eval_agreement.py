@@ -19,30 +19,18 @@ import numpy as np
 from scipy import stats
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-from scripts.eval_modes import model_path  # noqa: E402
+from scripts.eval_modes import evaluations, load_policy  # noqa: E402
 
 
 def agreement(run: Path, repeats: int) -> dict:
-    import torch
-    from omegaconf import OmegaConf
-    from stable_baselines3 import PPO
-
     import envs
-    cfg = OmegaConf.load(run / "config.yaml")
-    model = PPO.load(model_path(run), device="cpu")
+    cfg, model = load_policy(run)
     det = bool(cfg.domain.eval.deterministic)
-    env_kwargs = OmegaConf.to_container(cfg.domain.env, resolve=True)
 
     def predict(obs):
         return model.predict(obs, deterministic=det)[0]
-    values = {False: [], True: []}
-    for k in range(repeats):
-        for batched in (False, True):
-            torch.manual_seed(1000 + k)
-            policy = envs.BatchPolicy(predict) if batched else predict
-            values[batched].append(envs.evaluate(cfg.domain.name, policy, int(cfg.eval_episodes),
-                                                 1000 + k, **env_kwargs)["metric"])
-    seq, bat = (np.array(values[b]) for b in (False, True))
+    seq, bat = (evaluations(cfg, policy, int(cfg.eval_episodes), repeats)
+                for policy in (predict, envs.BatchPolicy(predict)))
     if np.ptp(np.r_[seq, bat]) == 0:
         low = high = 0.0
     else:

@@ -28,30 +28,40 @@ def model_path(run: Path) -> Path:
     sys.exit(f"{run}: no model.zip and no checkpoint")
 
 
-def main(argv=None) -> dict:
-    import torch
+def load_policy(run: Path):
+    """A run's config and its trained (or latest checkpointed) PPO model."""
     from omegaconf import OmegaConf
     from stable_baselines3 import PPO
+    return OmegaConf.load(run / "config.yaml"), PPO.load(model_path(run), device="cpu")
+
+
+def evaluations(cfg, policy, episodes: int, repeats: int) -> np.ndarray:
+    """The run's evaluation metric of ``policy`` with evaluation seeds 1000, 1001, ...
+    (``repeats`` of them, torch seeded alike for each), never a run's own eval seed."""
+    import torch
+    from omegaconf import OmegaConf
+    env_kwargs = OmegaConf.to_container(cfg.domain.env, resolve=True)
+    values = []
+    for k in range(repeats):
+        torch.manual_seed(1000 + k)
+        values.append(envs.evaluate(cfg.domain.name, policy, episodes, 1000 + k,
+                                    **env_kwargs)["metric"])
+    return np.array(values)
+
+
+def main(argv=None) -> dict:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("run", type=Path)
     ap.add_argument("--repeats", type=int, default=5)
     ap.add_argument("--episodes", type=int, default=None, help="default: the run's own")
     args = ap.parse_args(argv)
-    cfg = OmegaConf.load(args.run / "config.yaml")
-    path = model_path(args.run)
-    model = PPO.load(path, device="cpu")
+    cfg, model = load_policy(args.run)
     episodes = args.episodes or int(cfg.eval_episodes)
-    env_kwargs = OmegaConf.to_container(cfg.domain.env, resolve=True)
     out = {}
-    print(f"{path} ({cfg.domain.name}, {episodes} episodes per evaluation)")
+    print(f"{model_path(args.run)} ({cfg.domain.name}, {episodes} episodes per evaluation)")
     for det in (True, False):
-        values = []
-        for k in range(args.repeats):
-            torch.manual_seed(1000 + k)
-            values.append(envs.evaluate(
-                cfg.domain.name, lambda obs: model.predict(obs, deterministic=det)[0],
-                episodes, 1000 + k, **env_kwargs)["metric"])
-        out[det] = np.array(values)
+        values = out[det] = evaluations(
+            cfg, lambda obs: model.predict(obs, deterministic=det)[0], episodes, args.repeats)
         print(f"  {'greedy    ' if det else 'stochastic'}: {' '.join(f'{v:.3f}' for v in values)}"
               f"  (mean {np.mean(values):.3f}, sd {np.std(values):.3f})")
     return out

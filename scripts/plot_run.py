@@ -36,7 +36,7 @@ def sampling_heatmap(cur: pd.DataFrame, worker: int, bins: int = 40, c_bins: int
 
 
 def plot_run(run: Path, out: Path | None = None, window: int = 50) -> Path:
-    from analysis.collect import DEFAULT_SOURCES, run_file
+    from analysis.collect import DEFAULT_SOURCES, run_file, twin
     run = Path(run)
     log = run_file(run, "curriculum.csv")
     if log is None:
@@ -69,10 +69,7 @@ def plot_run(run: Path, out: Path | None = None, window: int = 50) -> Path:
             ax.set(ylabel=f"worker {w}: c drawn")
         axes[-1].set(xlabel="env steps")
     if out is None:
-        archive, parts = DEFAULT_SOURCES[1].parts, log.parent.parts
-        found = next((i for i in range(len(parts)) if parts[i:i + len(archive)] == archive), None)
-        here = log.parent if found is None else Path(
-            *parts[:found], DEFAULT_SOURCES[0], *parts[found + len(archive):])
+        here = twin(log.parent, *reversed(DEFAULT_SOURCES)) or log.parent
         here.mkdir(parents=True, exist_ok=True)
         out = here / "curriculum.png"
     out = Path(out)
