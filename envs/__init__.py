@@ -80,7 +80,7 @@ def make(name: str, **overrides):
 def success_rate(make_env, policy, episodes: int, seed: int = 0, key=None) -> dict:
     """The share of ``episodes`` of ``policy`` on the task of the env ``make_env()``
     builds that end in success (``key``: :func:`envs._task.play`'s)."""
-    runs = play(make_env, policy, [seed + k for k in range(episodes)], key=key)
+    runs = play(make_env, policy, range(seed, seed + episodes), key=key)
     wins = [float(r["success"]) for r in runs]
     rate = sum(wins) / episodes
     return {"metric": rate, "success": rate, "episodes": episodes}

@@ -180,7 +180,7 @@ def evaluate(policy, episodes: int = 1, seed: int = 0, **env_kwargs) -> dict:
         env = GridWorldMaze(**env_kwargs)
         env.set_task({"start_cell": env.target_start})
         return env
-    runs = play(make, policy, [seed + k for k in range(episodes)],
+    runs = play(make, policy, range(seed, seed + episodes),
                 key=pool_key("gridworld", **env_kwargs))
     returns = [r["return"] for r in runs]
     successes = [float(r["success"]) for r in runs]

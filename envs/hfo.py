@@ -353,7 +353,7 @@ def evaluate(policy, episodes: int = 100, seed: int = 0, **env_kwargs) -> dict:
     """The goal probability on the target task."""
     # on its own task, HFO's default trial: the target; the real server's trials one
     # after another (each env is a server process)
-    runs = play(lambda: make(**env_kwargs), policy, [seed + k for k in range(episodes)],
+    runs = play(lambda: make(**env_kwargs), policy, range(seed, seed + episodes),
                 key=pool_key("hfo", **env_kwargs),
                 at_once=1 if env_kwargs.get("backend") == "real" else None)
     goals = [float(r["success"]) for r in runs]

@@ -359,7 +359,7 @@ def evaluate_maze(make_env, policy, episodes: int = 30, seed: int = 0, key=None)
     rng = np.random.default_rng(seed)
     maze = eval_envs(make_env, key, 1)[0].unwrapped
     starts = [{"start_pos": tuple(maze.sample_uniform_start(rng))} for _ in range(episodes)]
-    runs = play(make_env, policy, [seed + k for k in range(episodes)], starts, key=key)
+    runs = play(make_env, policy, range(seed, seed + episodes), starts, key=key)
     successes = [float(r["success"]) for r in runs]
     return {"metric": float(np.mean(successes)), "success": float(np.mean(successes)),
             "episodes": episodes}

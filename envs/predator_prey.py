@@ -114,7 +114,7 @@ class PredatorPrey(gym.Env):
 def evaluate(policy, episodes: int = 10, seed: int = 0, **env_kwargs) -> dict:
     """Survival time (episode length) on the target task."""
     runs = play(lambda: PredatorPrey(**env_kwargs),  # on its own task, the target
-                policy, [seed + k for k in range(episodes)],
+                policy, range(seed, seed + episodes),
                 key=pool_key("predator_prey", **env_kwargs))
     lengths = [r["length"] for r in runs]
     return {"metric": float(np.mean(lengths)), "survival": float(np.mean(lengths)),
