@@ -8,7 +8,8 @@ and RCG's ``rcg.csv`` / HTS-CR's ``hts_cr_search.csv``, and, thinned and gzipped
 per-episode ``curriculum.csv`` and a teacher's ``teacher.csv`` (no checkpoints or
 models): ``curriculum.csv.gz`` keeps the columns the scripts read (``THIN``) at 4
 significant digits, about 300 kB for a 1M-step grid-world run of 74k episodes, 70 kB
-for a point-maze run. Finished runs are archived; so is an unfinished HTS-CR search, with
+for a point-maze run. Finished runs are archived once (one whose archived ``meta.json`` is the same is
+skipped); so is an unfinished HTS-CR search, with
 the scores it has finished (each scoring run's config, meta and evaluation, and its
 tie-break, the mean training performance on the target, written into its meta), so a
 relaunch elsewhere continues the search instead of starting it again. Restoring copies
@@ -85,12 +86,22 @@ def _archive_search(run: Path, dst: Path) -> int:
     return size
 
 
+def _archived(run: Path, copy: Path) -> bool:
+    """``copy`` holds finished ``run`` already: the same ``meta.json``, its logs thinned."""
+    meta = copy / "meta.json"
+    return (meta.exists() and meta.read_bytes() == (run / "meta.json").read_bytes()
+            and all((copy / f"{name}.gz").exists() for name in THIN if (run / name).exists()))
+
+
 def archive(src: Path, dst: Path) -> dict:
-    counts = {"finished": 0, "searches": 0, "bytes": 0}
+    counts = {"finished": 0, "searches": 0, "unchanged": 0, "bytes": 0}
     for run in top_level_runs(src):
         status, rel = _status(run), run.relative_to(src)
         hts_cr = (run / "hts_cr_search.csv").exists()
         if status != "finished" and not hts_cr:
+            continue
+        if status == "finished" and _archived(run, dst / rel):
+            counts["unchanged"] += 1
             continue
         counts["bytes"] += _copy(run, dst / rel, KEEP)
         if status == "finished":
@@ -127,7 +138,8 @@ def main(argv=None) -> dict:
         c = archive(args.outputs, args.archive)
         total = sum(p.stat().st_size for p in args.archive.rglob("*") if p.is_file())
         print(f"archived {c['finished']} finished runs and {c['searches']} unfinished "
-              f"HTS-CR searches into {args.archive} ({c['bytes'] / 1e6:.1f} MB written; "
+              f"HTS-CR searches into {args.archive}, {c['unchanged']} finished runs there "
+              f"already ({c['bytes'] / 1e6:.1f} MB written; "
               f"the archive holds {total / 1e6:.1f} MB)")
     return c
 

@@ -42,9 +42,17 @@ def test_archive_keeps_small_files_and_a_thinned_gzipped_log(tmp_path):
     assert list(thin.columns) == THIN["curriculum.csv"]
     assert (thin.step == full.step).all() and (thin.worker == full.worker).all()
     assert (thin.performance - full.performance).abs().max() <= 1e-3 * full.performance.abs().max()
-    # made again, byte for byte the same file: git sees no change
+    # made again: a run archived with the same meta is skipped
     before = (kept / "curriculum.csv.gz").read_bytes()
-    archive(tmp_path / "outputs", tmp_path / "runs")
+    again = archive(tmp_path / "outputs", tmp_path / "runs")
+    assert again["finished"] == 0 and again["unchanged"] == 1
+    # a rerun (its meta differs) is archived again, byte for byte the same file for the
+    # same log: git sees no change
+    meta = json.loads((run / "meta.json").read_text())
+    (run / "meta.json").write_text(json.dumps({**meta, "end_time": "later"}))
+    again = archive(tmp_path / "outputs", tmp_path / "runs")
+    assert again["finished"] == 1 and again["unchanged"] == 0
+    assert json.loads((kept / "meta.json").read_text())["end_time"] == "later"
     assert (kept / "curriculum.csv.gz").read_bytes() == before
     assert gzip.decompress(before).startswith(b"step,worker,complexity,performance\n")
 
