@@ -49,7 +49,14 @@ TABLES = {
         "rows": [("friction_sampling", "Friction multi"), ("friction_sampling_w1", "Friction single"),
                  ("exponential", "Exponential multi"), ("exponential_w1", "Exponential single")],
         "domains": [d for d in DOMAINS if d != "hfo"],
-        "groups": [("friction_sampling", "friction_sampling_w1"), ("exponential", "exponential_w1")]},
+        "groups": [("friction_sampling", "friction_sampling_w1"), ("exponential", "exponential_w1")],
+        "caption": "Single: `workers=1`, trained for the same total env steps T as the "
+                   "domain's workers together (4 in the grid world, 8 elsewhere). PPO keeps "
+                   "its rollout length per worker and its batch size, so it takes the same "
+                   "gradient steps per sample, on rollouts as many times shorter, in as many "
+                   "times more update phases (8 times with one worker instead of eight). A "
+                   "single friction worker uses the minimum interval "
+                   "(`domain.friction.min_interval`), a single exponential worker s = 1."},
     "noise": {
         "title": "Noise on the mapping (paper Table 4)",
         "rows": [("friction_sampling", "Standard"), ("friction_sampling_noise-local", "Short (local) noise"),
@@ -283,7 +290,8 @@ def write_tables(df: pd.DataFrame, skipped, out: Path, command: str) -> list[Pat
                    "paper" if name == "sota" else "")
                 + f"; {units_text(df, spec['domains'])}. "
                 "Bold: every entry whose interval overlaps the best entry's"
-                + (" (per method pair)" if spec["groups"] else "") + ".", "",
+                + (" (per method pair)" if spec["groups"] else "") + "."
+                + (f" {spec['caption']}" if spec.get("caption") else ""), "",
                 "## This reproduction", "",
                 markdown(ours, spec, b, extra=env_steps_column(df, spec) if name == "sota"
                          else None),

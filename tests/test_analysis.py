@@ -169,6 +169,9 @@ def test_tables_and_figures_cli_write_every_file(tmp_path):
     for t in tables.TABLES:
         assert {f"{t}.md", f"{t}.tex"} <= names
     assert (tmp_path / "res/runs.csv").exists()
+    # the multiprocessing caption says how the single-worker runs are budgeted
+    caption = (tmp_path / "res/tables/multiprocessing.md").read_text().splitlines()[2]
+    assert "same total env steps T" in caption and "minimum interval" in caption
     figs = figures.main(["--runs", str(tmp_path / "runs"), "--out", str(tmp_path / "res/fig")])
     names = {p.name for p in figs}
     for t in tables.TABLES:
