@@ -72,3 +72,20 @@ def test_bench_ppo_runs_the_runs_ppo(capsys):
     assert out[0].split() == ["domain", "bare", "steps/s", "wrapped", "steps/s", "ratio"]
     name, bare, wrapped, ratio = out[1].split()
     assert name == "gridworld" and float(ratio) > 0
+
+
+def test_compare_groups_prints_each_groups_statistics(tmp_path, capsys):
+    from scripts.compare_groups import main
+    from tests.test_analysis import fake_run
+    for seed, curve in [(100, [0.0, 0.5, 1.0]), (101, [0.0, 1.0, 0.5])]:
+        fake_run(tmp_path, "point_maze", "shared", seed, curve)
+    fake_run(tmp_path, "point_maze", "per_worker", 100, [0.0, 0.2, 0.4])
+    fake_run(tmp_path, "point_maze", "per_worker", 101, [0.0], status="running")
+    rows = main([str(tmp_path / "point_maze/shared"), str(tmp_path / "point_maze/per_worker")])
+    shared, per_worker = rows
+    # mean curve 0, 0.75, 0.75: peak 0.75; finals 1.0 and 0.5; areas 0.5 and 0.625
+    assert shared["best"][0] == pytest.approx(0.75) and shared["final"][0] == pytest.approx(0.75)
+    assert shared["area"][0] == pytest.approx(0.5625)
+    assert per_worker["seeds"] == 1 and per_worker["best"][0] == pytest.approx(0.4)
+    out = capsys.readouterr().out
+    assert "per_worker/seed=101: not finished (status 'running')" in out
