@@ -2,7 +2,8 @@
 evaluation of an untrained PPO policy (the episodes run to the cap, the slow case) on
 each domain, one episode after another vs all side by side (one ``predict`` per step),
 alternated so machine noise hits both alike, and the wall time of a whole training run
-with each (default: a quick point-maze target-only run; the ratio of one run).
+with each (default: a quick point-maze target-only run; the ratio of one run, the two
+runs side by side in two processes).
 
     python scripts/bench_eval.py [--repeats 3] [--domains point_maze ant_maze]
                                  [--run "domain=point_maze algorithm=target budget=quick"]
@@ -51,16 +52,20 @@ def one_evaluation(domain: str, repeats: int) -> dict:
             "batched": bat, "metric": metric}
 
 
-def whole_run(overrides: list[str]) -> dict:
+def _timed_run(overrides: list[str], batched: bool, out: str) -> float:
     from runner.run import run
-    out = {}
-    with tempfile.TemporaryDirectory() as tmp:
-        for batched in (False, True):
-            Evaluator.batched = batched
-            cfg = compose(*overrides, "progress_bar=false")
-            out[batched] = timed(lambda: run(cfg, Path(tmp) / str(batched), quiet=True))
-    Evaluator.batched = True
-    return out
+    Evaluator.batched = batched
+    cfg = compose(*overrides, "progress_bar=false")
+    return timed(lambda: run(cfg, Path(out), quiet=True))
+
+
+def whole_run(overrides: list[str]) -> dict:
+    """The same run evaluated one episode after another and side by side, in two
+    processes at once, so that whatever else loads the machine slows both alike."""
+    from concurrent.futures import ProcessPoolExecutor
+    with tempfile.TemporaryDirectory() as tmp, ProcessPoolExecutor(2) as pool:
+        jobs = {b: pool.submit(_timed_run, overrides, b, f"{tmp}/{b}") for b in (False, True)}
+        return {b: job.result() for b, job in jobs.items()}
 
 
 def main(argv=None) -> None:

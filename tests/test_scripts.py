@@ -89,3 +89,13 @@ def test_compare_groups_prints_each_groups_statistics(tmp_path, capsys):
     assert per_worker["seeds"] == 1 and per_worker["best"][0] == pytest.approx(0.4)
     out = capsys.readouterr().out
     assert "per_worker/seed=101: not finished (status 'running')" in out
+
+
+def test_bench_eval_times_one_evaluation_and_a_whole_run_both_ways(capsys):
+    from scripts.bench_eval import main
+    main(["--domains", "gridworld", "--repeats", "1",
+          "--run", "domain=gridworld algorithm=target budget=smoke seed=0"])
+    out = capsys.readouterr().out.splitlines()
+    assert out[1].split()[:2] == ["gridworld", "50"] and out[1].endswith("x")
+    assert out[2].startswith("whole run (domain=gridworld algorithm=target budget=smoke "
+                             "seed=0): sequential ") and "speed-up" in out[2]
