@@ -23,7 +23,9 @@ calibration:                  # Uniform's long runs that set budgets.quick (conf
   eval_every: 100000
 budgets:                      # total env steps per run, by budget (conf/budget/)
   smoke: 4096
-  quick: 2000000
+  quick: 3850000              # the calibration rule (docs/design.md, "Budgets"): Uniform
+                                # (seed 100 alone, 4M) first reaches 90% of its final 0.567
+                                # at 1,906,688 steps: scripts/calibrate_budget.py
   paper: 10000000
 ppo: {}                       # overrides of conf/algo/ppo.yaml for this domain
 rcg:
