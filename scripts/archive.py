@@ -8,9 +8,9 @@ and RCG's ``rcg.csv`` / HTS-CR's ``hts_cr_search.csv``, and, thinned and gzipped
 per-episode ``curriculum.csv`` and a teacher's ``teacher.csv`` (no checkpoints or
 models): ``curriculum.csv.gz`` keeps the columns the scripts read (``THIN``) at 4
 significant digits, about 300 kB for a 1M-step grid-world run of 74k episodes, 70 kB
-for a point-maze run. Finished runs are archived once (one whose archived ``meta.json`` is the same is
-skipped); so is an unfinished HTS-CR search, with
-the scores it has finished (each scoring run's config, meta and evaluation, and its
+for a point-maze run. Finished runs are archived once (a run whose archived
+``meta.json`` is the same is skipped); so is an unfinished HTS-CR search, with the
+scores it has finished (each scoring run's config, meta and evaluation, and its
 tie-break, the mean training performance on the target, written into its meta), so a
 relaunch elsewhere continues the search instead of starting it again. Restoring copies
 what ``outputs/`` lacks: a relaunched sweep then skips the finished runs and continues
