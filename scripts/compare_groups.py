@@ -1,5 +1,5 @@
 """Groups of runs side by side, with the tables' statistics: each GROUP is a folder of
-``seed=<n>`` run folders (a calibration's or a variant's), printed with its best
+run folders (``seed=<n>``) (a calibration's or a variant's), printed with its best
 performance (the peak of the across-seed mean curve), its final performance (each
 seed's last evaluation) and the area under its curve, mean ± 95% CI over seeds.
 
@@ -15,25 +15,18 @@ import argparse
 import sys
 from pathlib import Path
 
-import pandas as pd
-
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from analysis.collect import load_run  # noqa: E402
+from analysis.collect import collect  # noqa: E402
 from analysis.stats import area_under_curve, best_performance, final_performance  # noqa: E402
 
 
 def group_stats(group: Path) -> dict:
     """``group``'s statistics; ``skipped`` lists its unfinished runs with the reason."""
-    frames, skipped = [], []
-    for run in sorted(group.glob("seed=*")):
-        try:
-            frames.append(load_run(run))
-        except ValueError as err:
-            skipped.append(f"{run}: {err}")
-    if not frames:
+    df, skipped = collect(group)
+    skipped = [f"{s.run}: {s.reason}" for s in skipped]
+    if df.empty:
         return {"group": str(group), "seeds": 0, "skipped": skipped}
-    df = pd.concat(frames, ignore_index=True)
     return {"group": str(group), "seeds": df.seed.nunique(), "skipped": skipped,
             "best": best_performance(df)[:2], "final": final_performance(df)[:2],
             "area": area_under_curve(df)[:2]}
