@@ -10,7 +10,10 @@ initial_performance: 0.0      # measured, exact: the zero action never reaches t
                               # (python scripts/initial_performance.py)
 target_performance: 0.5
 eval:
-  episodes: 10
+  episodes: 30                # 10 gave a success rate with a standard error of 0.17 per
+                              # evaluation (the calibration's Uniform run, from the scatter
+                              # of neighbouring evaluations): the highest of 20 such points
+                              # sits well above the curve. 30: about 0.09, as the mazes
   metric: success
   deterministic: false        # the policy's own stochastic actions, the rule of every domain
                               # (not measured here yet: scripts/eval_modes.py <run>)

@@ -19,7 +19,10 @@ initial_performance: 7.8      # measured: an agent held still at c = 0 is caught
                               # random policy 20.3): python scripts/initial_performance.py
 target_performance: 175.0     # between fleeing only (~100) and the best reported (~250)
 eval:
-  episodes: 10
+  episodes: 30                # 10 gave a standard error of 40-130 steps per evaluation (the
+                              # calibration's Uniform runs, from the scatter of neighbouring
+                              # evaluations), more than the gaps the table is to separate;
+                              # 30 divides it by 1.7. The checks in results/checks/ used 10
   metric: survival
   deterministic: false        # the policy's own stochastic actions, the rule of every domain
                               # (not measured here yet: scripts/eval_modes.py <run>)
