@@ -19,6 +19,8 @@ from pathlib import Path
 import pandas as pd
 from omegaconf import OmegaConf
 
+from runner.folder import is_replaced
+
 COLUMNS = ["domain", "method", "baseline", "progression", "formulation", "workers", "noise",
            "seed", "step", "metric", "run"]
 # per run, repeated on its rows: the budget T, every env step it spent (HTS-CR's search
@@ -41,15 +43,15 @@ class Skipped:
 
 def find_runs(root: Path) -> list[Path]:
     """Folders holding a run: a ``meta.json`` or ``config.yaml`` or ``eval.csv``. HTS-CR's
-    scoring sub-runs (``search/`` under an HTS-CR run) are internal and not listed."""
+    scoring sub-runs (``search/`` under an HTS-CR run) are internal and not listed, nor
+    are folders that ``replace=true`` moved aside (``<name>.replaced-<time>``)."""
     found = []
     for dirpath, dirnames, filenames in os.walk(root):
         here = Path(dirpath)
         if "hts_cr_search.csv" in filenames and "search" in dirnames:
             dirnames.remove("search")
-        for skip in ("ckpt", ".hydra", ".submitit"):
-            if skip in dirnames:
-                dirnames.remove(skip)
+        dirnames[:] = [d for d in dirnames
+                       if d not in ("ckpt", ".hydra", ".submitit") and not is_replaced(d)]
         if {"meta.json", "config.yaml", "eval.csv"} & set(filenames):
             found.append(here)
     return sorted(found)

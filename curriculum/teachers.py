@@ -255,6 +255,11 @@ def beta_kl(a1: float, b1: float, a2: float, b2: float) -> float:
                  + (a2 - a1 + b2 - b1) * special.digamma(a1 + b1))
 
 
+def beta_std(a: float, b: float) -> float:
+    """The standard deviation of Beta(a, b)."""
+    return float(math.sqrt(a * b / ((a + b) ** 2 * (a + b + 1))))
+
+
 @register("spdl")
 class SPDL(Teacher):
     """Self-paced deep RL over c in [0, 1] with a Beta(a, b) context distribution.
@@ -264,16 +269,20 @@ class SPDL(Teacher):
     against the distribution that drew them),
 
         max  mean_i [p_new(c_i) / p_old(c_i) * perf_i]  -  alpha * KL(p_new || target)
-        s.t. KL(p_new || p_old) <= kl_bound,   a, b >= 1,
+        s.t. KL(p_new || p_old) <= kl_bound,   a, b >= 1,   std(p_new) >= min_std,
 
     with SLSQP (``scipy.optimize``); the target is Beta(``target_a``, ``target_b``),
     narrow near c = 1. ``alpha`` is 0 while the mean performance of the last batch is
     below ``perf_threshold`` (normalised units), then ``zeta * mean perf / KL(p_old ||
-    target)``: the KL term weighs ``zeta`` times the performance term."""
+    target)``: the KL term weighs ``zeta`` times the performance term. ``min_std`` (by
+    default the target's own standard deviation) keeps the distribution from becoming
+    narrower than the target, as the authors' point-mass settings bound each context
+    dimension's deviation below by the target's: the importance-weighted mean of a
+    small batch otherwise rewards shrinking onto the batch's own draws."""
 
     def __init__(self, update_every: int = 40, kl_bound: float = 0.05, zeta: float = 1.45,
                  perf_threshold: float = 0.5, init_a: float = 1.0, init_b: float = 10.0,
-                 target_a: float = 50.0, target_b: float = 1.0,
+                 target_a: float = 50.0, target_b: float = 1.0, min_std=None,
                  initial_performance: float = 0.0, target_performance: float = 1.0,
                  seed=None):
         super().__init__(initial_performance, target_performance, seed)
@@ -291,6 +300,11 @@ class SPDL(Teacher):
                 raise ValueError(f"{name} must be >= 1, got {v!r}")
         self.a, self.b = float(init_a), float(init_b)
         self.target = (float(target_a), float(target_b))
+        self.min_std = (beta_std(*self.target) if min_std is None
+                        else positive("min_std", min_std))
+        if self.min_std > beta_std(self.a, self.b):
+            raise ValueError(f"min_std={min_std!r} is wider than the start "
+                             f"Beta({init_a}, {init_b}) (std {beta_std(self.a, self.b):.4f})")
         self.batch: list[tuple[float, float]] = []
         self.updates = 0
         self.alpha = 0.0
@@ -322,12 +336,16 @@ class SPDL(Teacher):
         def trust(x):
             return self.kl_bound - beta_kl(*np.exp(x), *old)
 
+        def wide(x):
+            return beta_std(*np.exp(x)) - self.min_std
+
         x0 = np.log(old)
         res = optimize.minimize(objective, x0, method="SLSQP",
                                 bounds=[(0.0, math.log(1e4))] * 2,
-                                constraints=[{"type": "ineq", "fun": trust}],
+                                constraints=[{"type": "ineq", "fun": trust},
+                                             {"type": "ineq", "fun": wide}],
                                 options={"maxiter": 100, "ftol": 1e-9})
-        if res.success and trust(res.x) >= -1e-6:
+        if res.success and trust(res.x) >= -1e-6 and wide(res.x) >= -1e-9:
             self.a, self.b = (float(v) for v in np.exp(res.x))
         self.updates += 1
 

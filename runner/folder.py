@@ -18,6 +18,13 @@ from runner.config import ConfigError, config_changes
 from runner.io import now, read_json, run_meta, write_json
 
 REPO = Path(__file__).resolve().parents[1]
+REPLACED = ".replaced-"   # the suffix of a folder that replace=true moved aside
+
+
+def is_replaced(name: str) -> bool:
+    """Whether a folder name is one that ``replace=true`` moved aside (never a run)."""
+    return REPLACED in name
+
 
 Train = Callable[[DictConfig, Path], float]
 
@@ -75,7 +82,7 @@ def check_same_config(cfg: DictConfig, out: Path) -> None:
     if not changes:
         return
     if cfg.get("replace"):
-        aside = out.with_name(f"{out.name}.replaced-{now().replace(':', '')}")
+        aside = out.with_name(f"{out.name}{REPLACED}{now().replace(':', '')}")
         out.rename(aside)
         print(f"{out}: held another config; moved to {aside}", file=sys.stderr)
         return

@@ -41,8 +41,11 @@ def _status(run: Path) -> str | None:
 
 
 def top_level_runs(root: Path) -> list[Path]:
-    """``<domain>/<method>/seed=<n>`` folders holding a ``meta.json``."""
-    return sorted(p.parent for p in Path(root).glob("*/*/seed=*/meta.json"))
+    """``<domain>/<method>/seed=<n>`` folders holding a ``meta.json`` (not those that
+    ``replace=true`` moved aside)."""
+    from runner.folder import is_replaced
+    return sorted(p.parent for p in Path(root).glob("*/*/seed=*/meta.json")
+                  if not is_replaced(p.parent.name))
 
 
 def _copy(src: Path, dst: Path, names) -> int:

@@ -8,7 +8,7 @@ import pytest
 from omegaconf import OmegaConf
 
 from curriculum.progression import PROGRESSIONS, make_progression
-from curriculum.teachers import ALPGMM, SPDL, beta_kl
+from curriculum.teachers import ALPGMM, SPDL, beta_kl, beta_std
 from runner.run import run
 from tests.conftest import REPO
 
@@ -37,6 +37,23 @@ def test_spdl_moves_to_the_target_when_everything_succeeds_and_stays_when_nothin
     assert high[-200:].mean() > 0.8
     low = drive(make_progression("spdl", seed=0), lambda c, k: 0.0, 5000)
     assert low[-200:].mean() < 0.3
+
+
+def test_spdl_stays_at_least_as_wide_as_its_target():
+    """Success only at c < 0.3 (the grid world's early stage): a batch's importance-
+    weighted mean rewards shrinking onto its own draws; the bound stops it at the
+    target's deviation, and without it (a negligible min_std) it shrinks past."""
+    easy = lambda c, k: float(c < 0.3)  # noqa: E731
+    bounded = make_progression("spdl", seed=1)
+    drive(bounded, easy, 4000)
+    target_std = beta_std(50.0, 1.0)
+    assert bounded.min_std == pytest.approx(target_std)
+    assert beta_std(bounded.a, bounded.b) >= target_std - 1e-9
+    loose = SPDL(min_std=1e-4, seed=1)
+    drive(loose, easy, 4000)
+    assert beta_std(loose.a, loose.b) < target_std
+    with pytest.raises(ValueError, match="min_std"):
+        SPDL(min_std=0.5)
 
 
 @pytest.mark.parametrize("name", ["alp_gmm", "spdl"])

@@ -19,3 +19,6 @@ init_a: 1.0           # the start: Beta(1, 10), mean 0.09, near c = 0
 init_b: 10.0
 target_a: 50.0        # the target: Beta(50, 1), mean 0.98, narrow near c = 1 (a point mass
 target_b: 1.0         # would make the KL infinite)
+min_std: null         # the distribution's standard deviation stays >= this (null: the
+                      # target's own, 0.019), as the authors' point-mass settings bound it
+                      # below by the target's (4e-3 on both context dimensions)
