@@ -33,8 +33,8 @@ from analysis.stats import (area_under_curve, best_performance, bold, final_perf
 # that no table lists join the comparison table ("sota") after the paper's.
 TABLES = {
     "sota": {
-        "title": "Comparison with the state of the art (paper Table 5), plus Uniform and "
-                 "target only",
+        "title": "Comparison with the state of the art (paper Table 5), plus two teachers "
+                 "(ALP-GMM, SPDL), Uniform and target only",
         "rows": [("friction_sampling", None), ("exponential", None),
                  ("hts_cr", "HTS-CR (final)"), ("rcg", None), ("alp_gmm", None), ("spdl", None),
                  ("uniform", None), ("target", None)],
