@@ -9,7 +9,7 @@ title: SPDL
 shared: false         # one teacher per worker; true: one fed by every worker's episodes
                       # (needs vec_env: dummy). The tables' choice, measured on the point
                       # maze, seeds 100-102 (conf/experiment/teacher_variant.yaml): area
-                      # under the curve 0.754 +- 0.175 per worker, 0.602 +- 1.297 shared
+                      # under the curve 0.755 +- 0.185 per worker, 0.592 +- 1.275 shared
                       # (python scripts/compare_groups.py calibration/point_maze/spdl_*)
 update_every: 40      # episodes between two updates of the distribution
 kl_bound: 0.05        # the KL trust region between successive distributions

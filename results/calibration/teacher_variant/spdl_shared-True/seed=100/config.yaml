@@ -47,6 +47,7 @@ progression:
   init_b: 10.0
   target_a: 50.0
   target_b: 1.0
+  min_std: null
 baseline:
   name: none
 noise:
