@@ -26,6 +26,14 @@ def is_replaced(name: str) -> bool:
     return REPLACED in name
 
 
+def run_folders(root: Path, pattern: str = "*/*/seed=*") -> list[Path]:
+    """The run folders under ``root`` matching ``pattern`` (by default
+    ``<domain>/<method>/seed=<n>``) that hold a ``meta.json``, not those that
+    ``replace=true`` moved aside."""
+    return sorted(p.parent for p in Path(root).glob(f"{pattern}/meta.json")
+                  if not is_replaced(p.parent.name))
+
+
 Train = Callable[[DictConfig, Path], float]
 
 

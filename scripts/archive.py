@@ -25,6 +25,10 @@ import shutil
 import sys
 from pathlib import Path
 
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from runner.folder import run_folders  # noqa: E402
+
 KEEP = ("config.yaml", "meta.json", "eval.csv", "rcg.csv", "hts_cr_search.csv")
 SUB_KEEP = ("config.yaml", "meta.json", "eval.csv")
 # per-episode logs of a finished run -> the columns kept (None: all), gzipped
@@ -38,14 +42,6 @@ def _status(run: Path) -> str | None:
         return json.loads((run / "meta.json").read_text()).get("status")
     except (OSError, json.JSONDecodeError):
         return None
-
-
-def top_level_runs(root: Path) -> list[Path]:
-    """``<domain>/<method>/seed=<n>`` folders holding a ``meta.json`` (not those that
-    ``replace=true`` moved aside)."""
-    from runner.folder import is_replaced
-    return sorted(p.parent for p in Path(root).glob("*/*/seed=*/meta.json")
-                  if not is_replaced(p.parent.name))
 
 
 def _copy(src: Path, dst: Path, names) -> int:
@@ -75,7 +71,6 @@ def _thin(src: Path, dst: Path) -> int:
 
 def _archive_search(run: Path, dst: Path) -> int:
     """An HTS-CR run's finished scoring runs, each with its tie-break in its meta."""
-    sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
     from runner.hts_cr import target_training_performance
     size = 0
     for sub in sorted(run.glob("search/*/run_*")):
@@ -98,7 +93,7 @@ def _archived(run: Path, copy: Path) -> bool:
 
 def archive(src: Path, dst: Path) -> dict:
     counts = {"finished": 0, "searches": 0, "unchanged": 0, "bytes": 0}
-    for run in top_level_runs(src):
+    for run in run_folders(src):
         status, rel = _status(run), run.relative_to(src)
         hts_cr = (run / "hts_cr_search.csv").exists()
         if status != "finished" and not hts_cr:
@@ -117,7 +112,7 @@ def archive(src: Path, dst: Path) -> dict:
 
 def restore(src: Path, dst: Path) -> dict:
     counts = {"restored": 0, "present": 0}
-    for run in top_level_runs(src):
+    for run in run_folders(src):
         target = dst / run.relative_to(src)
         if (target / "meta.json").exists():
             counts["present"] += 1

@@ -20,6 +20,7 @@ import pandas as pd
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from analysis.stats import curves  # noqa: E402
+from runner.folder import run_folders  # noqa: E402
 
 
 def budget(mean: pd.Series, cap: int, factor: float = 2.0, share: float = 0.9,
@@ -44,9 +45,8 @@ def main(argv=None) -> dict:
     ap.add_argument("folder", type=Path, help="calibration/<domain>/uniform")
     ap.add_argument("--round", type=int, default=50_000, dest="round_to")
     args = ap.parse_args(argv)
-    runs = sorted(p.parent for p in args.folder.glob("seed=*/meta.json"))
     frames, caps = [], []
-    for run in runs:
+    for run in run_folders(args.folder, "seed=*"):
         meta = pd.read_json(run / "meta.json", typ="series")
         if meta.get("status") != "finished":
             print(f"skipped {run}: not finished", file=sys.stderr)

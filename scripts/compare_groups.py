@@ -1,5 +1,5 @@
 """Groups of runs side by side, with the tables' statistics: each GROUP is a folder of
-run folders (``seed=<n>``) (a calibration's or a variant's), printed with its best
+``seed=<n>`` run folders, a calibration's or a variant's, printed with its best
 performance (the peak of the across-seed mean curve), its final performance (each
 seed's last evaluation) and the area under its curve, mean ± 95% CI over seeds.
 

@@ -7,8 +7,13 @@ from __future__ import annotations
 
 import argparse
 import json
+import sys
 from collections import defaultdict
 from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from runner.folder import run_folders  # noqa: E402
 
 
 def main(argv=None) -> dict:
@@ -16,9 +21,8 @@ def main(argv=None) -> dict:
     ap.add_argument("root", type=Path, nargs="?", default=Path("outputs"))
     args = ap.parse_args(argv)
     rows = defaultdict(lambda: {"finished": [], "other": [], "commits": set(), "wall": []})
-    for meta_path in sorted(args.root.glob("*/*/seed=*/meta.json")):
-        meta = json.loads(meta_path.read_text())
-        run = meta_path.parent
+    for run in run_folders(args.root):
+        meta = json.loads((run / "meta.json").read_text())
         r = rows[run.parts[-3], run.parts[-2]]
         seed = run.name.split("=", 1)[1]
         if meta.get("status") == "finished":

@@ -10,8 +10,8 @@ import envs
 from analysis.collect import find_runs
 from runner import ConfigError
 from runner.config import validate, worker_progressions
+from runner.folder import run_folders
 from runner.run import Run, run
-from scripts.archive import top_level_runs
 from tests.conftest import REPO
 
 DOMAINS = list(envs.BUILT_IN)  # gridworld first: the cheap one
@@ -94,13 +94,14 @@ def test_a_folder_of_another_config_stops_naming_the_keys_or_is_replaced(compose
     aside = list(tmp_path.glob("run.replaced-*"))
     assert len(aside) == 1 and (aside[0] / "model.zip").exists()
     assert pd.read_csv(out / "eval.csv").step.iloc[-1] == 3072
-    # what was moved aside is never read as a run: not by the tables, not by the archive
+    # what was moved aside is never read as a run: not by the tables, nor by the archive,
+    # the sweep status or the calibration (runner.folder.run_folders)
     assert find_runs(tmp_path) == [out]
     seeds = tmp_path / "gridworld" / "friction_sampling"
     seeds.mkdir(parents=True)
     out.rename(seeds / "seed=0")
     aside[0].rename(seeds / f"seed=0{aside[0].name[len('run'):]}")
-    assert top_level_runs(tmp_path) == [seeds / "seed=0"]
+    assert run_folders(tmp_path) == [seeds / "seed=0"]
 
 
 def test_evaluation_leaves_trainings_random_streams_alone(compose_cfg, tmp_path):
