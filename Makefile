@@ -33,7 +33,7 @@ bench: $(STAMP)  ## benchmarks that print figures (env throughput; PPO with vs w
 	$(PY) scripts/bench_ppo.py
 	$(PY) scripts/bench_eval.py
 
-tables: $(STAMP)  ## the paper's tables (and results/runs.csv) from outputs/ and results/runs/ (or RUNS=...)
+tables: $(STAMP)  ## the paper's tables, the aggregate and the ablation claims (and results/runs.csv) from outputs/ and results/runs/ (or RUNS=...)
 	$(PY) -m analysis.tables $(if $(RUNS),--runs $(RUNS)) --out results
 
 figures: $(STAMP)  ## learning curves from the same runs as tables, and Figures 2 and 5

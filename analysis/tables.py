@@ -4,7 +4,9 @@
 
 Writes ``results/runs.csv`` (every evaluation of every finished run, tidy) and, per
 table, ``results/tables/<name>.md`` (ours, the paper's, the difference, and the runs
-skipped) and ``<name>.tex``. A cell is the best performance (the highest point of the
+skipped) and ``<name>.tex``; beside them ``aggregate.md`` (across domains,
+``analysis.aggregate``) and ``claims.md`` (the paper's claims about its ablations, each
+decided by one rule, ``analysis.claims``). A cell is the best performance (the highest point of the
 across-seed mean curve) as mean ± 95% CI half-width over seeds, with the seed count;
 HTS-CR's cell is its final performance (each seed's last evaluation), as in the paper.
 Bold marks every entry whose interval overlaps the best entry's (per column, or per
@@ -336,7 +338,10 @@ def main(argv=None) -> list[Path]:
     from analysis.aggregate import aggregate_table
     agg = args.out / "tables" / "aggregate.md"
     agg.write_text(aggregate_table(df, command, lambda m, d: not not_applicable(m, d)))
-    written.append(agg)
+    from analysis.claims import markdown as claims_markdown
+    claims = args.out / "tables" / "claims.md"
+    claims.write_text(claims_markdown(df, command))
+    written += [agg, claims]
     print(f"{df.run.nunique()} runs from {' and '.join(map(str, args.runs))}, "
           f"{len(skipped)} skipped -> "
           f"{len(written)} table files in {args.out / 'tables'}")

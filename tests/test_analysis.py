@@ -168,6 +168,7 @@ def test_tables_and_figures_cli_write_every_file(tmp_path):
     names = {p.name for p in written}
     for t in tables.TABLES:
         assert {f"{t}.md", f"{t}.tex"} <= names
+    assert {"aggregate.md", "claims.md"} <= names
     assert (tmp_path / "res/runs.csv").exists()
     # the multiprocessing caption says how the single-worker runs are budgeted
     caption = (tmp_path / "res/tables/multiprocessing.md").read_text().splitlines()[2]

@@ -1,0 +1,237 @@
+"""The paper's claims about its three ablations (friction's formulations, multiprocessing,
+noise on the mapping), each decided from the tables' cells by one fixed rule, for this
+reproduction and for the paper's own values; ``make tables`` writes
+``results/tables/claims.md``.
+
+Two cells compare by their 95% intervals, inclusive, as the bolding rule does: one is
+*above* the other when its interval lies wholly above it, *below* when wholly below, and
+the two *overlap* otherwise. On one domain a claim that one cell beats another is
+confirmed when it is above, refuted when below, not separable when they overlap; a claim
+that a change does no harm (or stays within a cell's interval) is confirmed unless the
+changed cell is below. Across domains, "every domain" takes the weakest domain's verdict
+(refuted, then not separable, then confirmed), and "most domains" the verdict of more
+than half of them (not separable where no verdict has a majority). A claim is *open*
+while a cell it needs has no run. Claims about the largest effect compare the means only,
+and say so.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import Counter
+from dataclasses import dataclass, field
+from typing import Callable
+
+CONFIRMED, REFUTED, NOT_SEPARABLE, OPEN = "confirmed", "refuted", "not separable", "open"
+
+GW, PM, DPM, ANT, HFO, PP = ("gridworld", "point_maze", "directional_point_maze",
+                             "ant_maze", "hfo", "predator_prey")
+STANDARD, SPEED, MONOTONIC = "friction_sampling", "friction_speed", "friction_monotonic"
+NOISES = {"local": "friction_sampling_noise-local", "global": "friction_sampling_noise-global",
+          "random": "friction_sampling_noise-random"}
+
+
+def order(a, b) -> str:
+    """``above`` / ``below`` / ``overlap``: ``a``'s 95% interval against ``b``'s, each
+    ``(mean, half-width, ...)`` (a missing half-width counts as 0; touching overlaps)."""
+    (ma, ha), (mb, hb) = _interval(a), _interval(b)
+    eps = 1e-9 * max(1.0, abs(ma), abs(mb))
+    if ma - ha > mb + hb + eps:
+        return "above"
+    if ma + ha < mb - hb - eps:
+        return "below"
+    return "overlap"
+
+
+def _interval(v) -> tuple[float, float]:
+    m, hw = float(v[0]), float(v[1])
+    return m, 0.0 if math.isnan(hw) else hw
+
+
+BEATS = {"above": CONFIRMED, "below": REFUTED, "overlap": NOT_SEPARABLE}
+NO_WORSE = {"above": CONFIRMED, "overlap": CONFIRMED, "below": REFUTED}
+
+
+def every(verdicts: list[str]) -> str:
+    for v in (OPEN, REFUTED, NOT_SEPARABLE):
+        if v in verdicts:
+            return v
+    return CONFIRMED
+
+
+def most(verdicts: list[str]) -> str:
+    if OPEN in verdicts:
+        return OPEN
+    top, count = Counter(verdicts).most_common(1)[0]
+    return top if count * 2 > len(verdicts) else NOT_SEPARABLE
+
+
+@dataclass
+class Finding:
+    verdict: str
+    lines: list[str] = field(default_factory=list)
+
+
+class Cells:
+    """One source's cells: ``{(table, method, domain): (mean, half-width, ...)}`` with
+    the tables' labels, so a finding names what decided it."""
+
+    def __init__(self, values: dict, methods: dict, domains: dict, domain_order: list):
+        self.values, self.methods, self.domains = values, methods, domains
+        self.domain_order = domain_order
+
+    def get(self, table: str, method: str, domain: str):
+        v = self.values.get((table, method, domain))
+        return v if isinstance(v, tuple) and not math.isnan(v[0]) else None
+
+    def text(self, table: str, method: str, domain: str) -> str:
+        v = self.get(table, method, domain)
+        cell = "no run" if v is None else (
+            f"{v[0]:.1f}" if math.isnan(v[1]) else f"{v[0]:.1f} ± {v[1]:.1f}")
+        return f"{self.methods.get((table, method), method)} {cell}"
+
+    def compare(self, table, a, b, domain, meaning) -> tuple[str, str]:
+        """The verdict on ``a`` against ``b`` on one domain, and the line that says why."""
+        va, vb = self.get(table, a, domain), self.get(table, b, domain)
+        head = (f"{self.domains.get(domain, domain)}: {self.text(table, a, domain)} vs "
+                f"{self.text(table, b, domain)}")
+        if va is None or vb is None:
+            return OPEN, f"{head}: open"
+        rel = order(va, vb)
+        return meaning[rel], f"{head}: {rel}, {meaning[rel]}"
+
+
+def _pairwise(cells: Cells, table, pairs, combine, meaning) -> Finding:
+    verdicts, lines = [], []
+    for a, b, domain in pairs:
+        v, line = cells.compare(table, a, b, domain, meaning)
+        verdicts.append(v)
+        lines.append(line)
+    return Finding(combine(verdicts), lines)
+
+
+def sampling_best_everywhere(cells: Cells) -> Finding:
+    """Sampling's interval overlaps the best formulation's on every domain."""
+    verdicts, lines = [], []
+    for d in cells.domain_order:
+        row = {m: cells.get("formulations", m, d) for m in (SPEED, STANDARD, MONOTONIC)}
+        if any(v is None for v in row.values()):
+            verdicts.append(OPEN)
+            lines.append(f"{cells.domains.get(d, d)}: open ("
+                         + ", ".join(cells.text("formulations", m, d) for m in row) + ")")
+            continue
+        best = max(row, key=lambda m: row[m][0])
+        v, line = cells.compare("formulations", STANDARD, best, d, NO_WORSE)
+        verdicts.append(v)
+        lines.append(line if best != STANDARD else
+                     f"{cells.domains.get(d, d)}: {cells.text('formulations', STANDARD, d)} "
+                     f"is the best, {CONFIRMED}")
+    return Finding(every(verdicts), lines)
+
+
+def speed_weakest(cells: Cells) -> Finding:
+    """Speed below both other formulations on HFO and predator-prey."""
+    per_domain, lines = [], []
+    for d in (HFO, PP):
+        f = _pairwise(cells, "formulations", [(STANDARD, SPEED, d), (MONOTONIC, SPEED, d)],
+                      every, BEATS)
+        per_domain.append(f.verdict)
+        lines += f.lines
+    return Finding(every(per_domain), lines)
+
+
+def noise_within(kind: str) -> Callable[[Cells], Finding]:
+    def check(cells: Cells) -> Finding:
+        return _pairwise(cells, "noise", [(NOISES[kind], STANDARD, d) for d in cells.domain_order],
+                         most, NO_WORSE)
+    return check
+
+
+def random_noise_weaker(cells: Cells) -> Finding:
+    return _pairwise(cells, "noise", [(STANDARD, NOISES["random"], d) for d in cells.domain_order],
+                     most, BEATS)
+
+
+def random_noise_worst_on_hfo(cells: Cells) -> Finding:
+    """The relative drop of the means, (standard - random) / standard, is largest on HFO."""
+    drops, lines = {}, []
+    for d in cells.domain_order:
+        s, r = cells.get("noise", STANDARD, d), cells.get("noise", NOISES["random"], d)
+        name = cells.domains.get(d, d)
+        if s is None or r is None or s[0] == 0:
+            lines.append(f"{name}: open")
+            continue
+        drops[d] = (s[0] - r[0]) / s[0]
+        lines.append(f"{name}: {cells.text('noise', STANDARD, d)}, "
+                     f"{cells.text('noise', NOISES['random'], d)}: drop {drops[d]:.1%}")
+    if HFO not in drops or len(drops) < len(cells.domain_order):
+        return Finding(OPEN, lines)
+    worst = max(drops, key=drops.get)
+    return Finding(CONFIRMED if worst == HFO else REFUTED,
+                   lines + [f"largest drop: {cells.domains.get(worst, worst)} (means only)"])
+
+
+def _mp(method: str, domains) -> list:
+    return [(method, f"{method}_w1", d) for d in domains]
+
+
+CLAIMS = [
+    ("1a", "Sampling is the best formulation, or within the interval of the best, on every "
+           "domain", sampling_best_everywhere),
+    ("1b", "Speed is the weakest formulation on HFO and predator-prey (below sampling and "
+           "monotonic on both)", speed_weakest),
+    ("2a", "Multiprocessing with spread parameters helps friction in the grid world",
+     lambda c: _pairwise(c, "multiprocessing", _mp(STANDARD, [GW]), every, BEATS)),
+    ("2b", "It does not hurt friction elsewhere (single never above multi)",
+     lambda c: _pairwise(c, "multiprocessing", _mp(STANDARD, [PM, DPM, ANT, PP]), every,
+                         NO_WORSE)),
+    ("2c", "It helps exponential on the point and directional mazes",
+     lambda c: _pairwise(c, "multiprocessing", _mp("exponential", [PM, DPM]), every, BEATS)),
+    ("3a", "Friction is robust to local noise: within the standard's interval (or above it) "
+           "on most domains", noise_within("local")),
+    ("3b", "Friction is robust to global noise: within the standard's interval (or above "
+           "it) on most domains", noise_within("global")),
+    ("3c", "Friction is weaker under random noise (the standard above it) on most domains",
+     random_noise_weaker),
+    ("3d", "Random noise hurts most on HFO (largest relative drop of the means)",
+     random_noise_worst_on_hfo),
+]
+
+
+def decide(cells: Cells) -> dict[str, Finding]:
+    return {key: check(cells) for key, _, check in CLAIMS}
+
+
+def sources(df) -> tuple[Cells, Cells]:
+    """This reproduction's cells and the paper's, over the three ablation tables."""
+    from analysis import tables
+    from analysis.paper_values import DOMAINS
+    ours, paper, methods, domains = {}, {}, {}, {}
+    for name in ("formulations", "multiprocessing", "noise"):
+        spec = tables.resolve(df, tables.TABLES[name])
+        for (m, d), v in tables.cells(df, spec).items():
+            ours[name, m, d] = v
+        for (m, d), v in tables.paper_cells(name, spec).items():
+            paper[name, m, d] = v
+        methods.update({(name, m): label for m, label in spec["rows"]})
+        domains.update(spec["labels"])
+    return (Cells(ours, methods, domains, list(DOMAINS)),
+            Cells(paper, methods, domains, list(DOMAINS)))
+
+
+def markdown(df, command: str) -> str:
+    ours, paper = sources(df)
+    mine, theirs = decide(ours), decide(paper)
+    lines = ["# The paper's claims about its ablations", "",
+             f"Generated by `{command}` from the cells of `formulations.md`, "
+             "`multiprocessing.md` and `noise.md`, and the same rules applied to the paper's "
+             "own values. " + " ".join(__doc__.split("\n\n")[1].split()), "",
+             "| Claim | This reproduction | The paper's values |", "|---|---|---|"]
+    lines += [f"| {key}. {text} | {mine[key].verdict} | {theirs[key].verdict} |"
+              for key, text, _ in CLAIMS]
+    for key, text, _ in CLAIMS:
+        lines += ["", f"## {key}. {text}", "", f"This reproduction: **{mine[key].verdict}**", ""]
+        lines += [f"- {line}" for line in mine[key].lines]
+        lines += ["", f"The paper's values: {theirs[key].verdict}", ""]
+        lines += [f"- {line}" for line in theirs[key].lines]
+    return "\n".join(lines) + "\n"
