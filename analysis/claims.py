@@ -131,13 +131,8 @@ def sampling_best_everywhere(cells: Cells) -> Finding:
 
 def speed_weakest(cells: Cells) -> Finding:
     """Speed below both other formulations on HFO and predator-prey."""
-    per_domain, lines = [], []
-    for d in (HFO, PP):
-        f = _pairwise(cells, "formulations", [(STANDARD, SPEED, d), (MONOTONIC, SPEED, d)],
-                      every, BEATS)
-        per_domain.append(f.verdict)
-        lines += f.lines
-    return Finding(every(per_domain), lines)
+    return _pairwise(cells, "formulations", [(m, SPEED, d) for d in (HFO, PP)
+                                             for m in (STANDARD, MONOTONIC)], every, BEATS)
 
 
 def noise_within(kind: str) -> Callable[[Cells], Finding]:
