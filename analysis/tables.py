@@ -24,6 +24,8 @@ from pathlib import Path
 
 import pandas as pd
 
+from analysis.claims import Cells
+from analysis.claims import markdown as claims_markdown
 from analysis.collect import default_label, default_sources, domain_display, load_for_cli
 from analysis.paper_values import DOMAINS, paper_value
 from analysis.stats import (area_under_curve, best_performance, bold, final_performance,
@@ -274,6 +276,20 @@ def efficiency_table(df: pd.DataFrame, spec: dict) -> str:
     return "\n".join(lines)
 
 
+def claim_cells(df: pd.DataFrame) -> tuple[Cells, Cells]:
+    """This reproduction's cells and the paper's over the three ablation tables, for
+    ``analysis.claims``."""
+    ours, paper, methods, domains = {}, {}, {}, {}
+    for name in ("formulations", "multiprocessing", "noise"):
+        spec = resolve(df, TABLES[name])
+        ours.update({(name, m, d): v for (m, d), v in cells(df, spec).items()})
+        paper.update({(name, m, d): v for (m, d), v in paper_cells(name, spec).items()})
+        methods.update({(name, m): label for m, label in spec["rows"]})
+        domains.update(spec["labels"])
+    return (Cells(ours, methods, domains, list(DOMAINS)),
+            Cells(paper, methods, domains, list(DOMAINS)))
+
+
 def write_tables(df: pd.DataFrame, skipped, out: Path, command: str) -> list[Path]:
     tables = out / "tables"
     tables.mkdir(parents=True, exist_ok=True)
@@ -338,9 +354,8 @@ def main(argv=None) -> list[Path]:
     from analysis.aggregate import aggregate_table
     agg = args.out / "tables" / "aggregate.md"
     agg.write_text(aggregate_table(df, command, lambda m, d: not not_applicable(m, d)))
-    from analysis.claims import markdown as claims_markdown
     claims = args.out / "tables" / "claims.md"
-    claims.write_text(claims_markdown(df, command))
+    claims.write_text(claims_markdown(*claim_cells(df), command))
     written += [agg, claims]
     print(f"{df.run.nunique()} runs from {' and '.join(map(str, args.runs))}, "
           f"{len(skipped)} skipped -> "
