@@ -110,7 +110,8 @@ def _interval(lo: float, hi: float, fmt: str) -> str:
 def aggregate_table(df: pd.DataFrame, command: str, applies=lambda method, domain: True,
                     seed: int = 0) -> str:
     """The aggregate over the domains friction has runs on: every method with runs on
-    all of them; RCG, where it does not apply to all of them, in a second table on
+    all of them (and, while a sweep fills a domain, every method on the domains all of
+    them have runs on); RCG, where it does not apply to all of them, in a second table on
     the domains it applies to (``applies(method, domain)``); the others named."""
     scores, left_out = run_scores(df)
     methods = sorted(set(scores.method))
@@ -127,6 +128,11 @@ def aggregate_table(df: pd.DataFrame, command: str, applies=lambda method, domai
         out += [f"Left out (no normalisation yet): {', '.join(left_out)}.", ""]
     partial = [m for m in methods if not all(applies(m, d) for d in domains)]
     tables = [("All methods", domains, [m for m in methods if m not in partial])]
+    common = [d for d in domains
+              if all(d in set(scores[scores.method == m].domain) for m in tables[0][2])]
+    if common and common != domains:  # a sweep under way: every method where all have runs
+        tables.append(("Every method, on the domains all of them have runs on", common,
+                       tables[0][2]))
     for m in partial:
         tables.append((f"With {labels.get(m, m)}, on its domains",
                        [d for d in domains if applies(m, d)],

@@ -66,3 +66,7 @@ def test_the_table_aggregates_complete_methods_and_names_the_rest():
     # friction beats uniform in every pair on both domains
     assert row.split(" | ")[1] == "4" and row.endswith("| 1.00 [1.00, 1.00] |")
     assert "Not aggregated, runs missing on: hts_cr (point_maze)." in text
+    # while a sweep fills point_maze, every method is compared where all have runs
+    assert "## Every method, on the domains all of them have runs on: gridworld" in text
+    part = text.split("## Every method")[1]
+    assert "| hts_cr | 1 |" in part and "| uniform | 2 |" in part
