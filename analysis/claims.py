@@ -22,6 +22,9 @@ from collections import Counter
 from dataclasses import dataclass, field
 from typing import Callable
 
+from analysis.paper_values import DOMAINS
+from analysis.stats import order
+
 CONFIRMED, REFUTED, NOT_SEPARABLE, OPEN = "confirmed", "refuted", "not separable", "open"
 
 GW, PM, DPM, ANT, HFO, PP = ("gridworld", "point_maze", "directional_point_maze",
@@ -29,23 +32,6 @@ GW, PM, DPM, ANT, HFO, PP = ("gridworld", "point_maze", "directional_point_maze"
 STANDARD, SPEED, MONOTONIC = "friction_sampling", "friction_speed", "friction_monotonic"
 NOISES = {"local": "friction_sampling_noise-local", "global": "friction_sampling_noise-global",
           "random": "friction_sampling_noise-random"}
-
-
-def order(a, b) -> str:
-    """``above`` / ``below`` / ``overlap``: ``a``'s 95% interval against ``b``'s, each
-    ``(mean, half-width, ...)`` (a missing half-width counts as 0; touching overlaps)."""
-    (ma, ha), (mb, hb) = _interval(a), _interval(b)
-    eps = 1e-9 * max(1.0, abs(ma), abs(mb))
-    if ma - ha > mb + hb + eps:
-        return "above"
-    if ma + ha < mb - hb - eps:
-        return "below"
-    return "overlap"
-
-
-def _interval(v) -> tuple[float, float]:
-    m, hw = float(v[0]), float(v[1])
-    return m, 0.0 if math.isnan(hw) else hw
 
 
 BEATS = {"above": CONFIRMED, "below": REFUTED, "overlap": NOT_SEPARABLE}
@@ -76,9 +62,10 @@ class Cells:
     """One source's cells: ``{(table, method, domain): (mean, half-width, ...)}`` with
     the tables' labels, so a finding names what decided it."""
 
-    def __init__(self, values: dict, methods: dict, domains: dict, domain_order: list):
+    domain_order = DOMAINS
+
+    def __init__(self, values: dict, methods: dict, domains: dict):
         self.values, self.methods, self.domains = values, methods, domains
-        self.domain_order = domain_order
 
     def get(self, table: str, method: str, domain: str):
         v = self.values.get((table, method, domain))

@@ -94,6 +94,18 @@ def bold(cells: dict) -> set:
     if not valid:
         return set()
     best = max(valid, key=lambda k: valid[k][0])
-    lo = valid[best][0] - valid[best][1]
-    eps = 1e-9 * max(1.0, abs(lo))  # 99.8 + 0.2 touches 100 whatever the rounding
-    return {k for k, (m, hw) in valid.items() if m + hw >= lo - eps}
+    return {k for k, v in valid.items() if order(v, valid[best]) != "below"}
+
+
+def order(a, b) -> str:
+    """``above`` / ``below`` / ``overlap``: ``a``'s 95% interval against ``b``'s, each
+    ``(mean, half-width, ...)`` (a missing half-width counts as 0; intervals that touch
+    overlap, whatever the rounding: 99.8 + 0.2 touches 100)."""
+    (ma, ha), (mb, hb) = [(float(v[0]), 0.0 if math.isnan(v[1]) else float(v[1]))
+                          for v in (a, b)]
+    eps = 1e-9 * max(1.0, abs(ma), abs(mb))
+    if ma - ha > mb + hb + eps:
+        return "above"
+    if ma + ha < mb - hb - eps:
+        return "below"
+    return "overlap"

@@ -286,8 +286,7 @@ def claim_cells(df: pd.DataFrame) -> tuple[Cells, Cells]:
         paper.update({(name, m, d): v for (m, d), v in paper_cells(name, spec).items()})
         methods.update({(name, m): label for m, label in spec["rows"]})
         domains.update(spec["labels"])
-    return (Cells(ours, methods, domains, list(DOMAINS)),
-            Cells(paper, methods, domains, list(DOMAINS)))
+    return Cells(ours, methods, domains), Cells(paper, methods, domains)
 
 
 def write_tables(df: pd.DataFrame, skipped, out: Path, command: str) -> list[Path]:

@@ -13,7 +13,7 @@ PAPER_VERDICTS = {"1a": CONFIRMED, "1b": NOT_SEPARABLE, "2a": CONFIRMED, "2b": C
 def paper_cells() -> Cells:
     values = {(t, m, d): v for t in ("formulations", "multiprocessing", "noise")
               for m, row in PAPER[t].items() for d, v in zip(DOMAINS, row) if v}
-    return Cells(values, {}, {}, list(DOMAINS))
+    return Cells(values, {}, {})
 
 
 def test_order_compares_intervals_inclusively():
