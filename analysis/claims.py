@@ -23,7 +23,7 @@ from dataclasses import dataclass, field
 from typing import Callable
 
 from analysis.paper_values import DOMAINS
-from analysis.stats import order
+from analysis.stats import order, pm
 
 CONFIRMED, REFUTED, NOT_SEPARABLE, OPEN = "confirmed", "refuted", "not separable", "open"
 
@@ -73,8 +73,7 @@ class Cells:
 
     def text(self, table: str, method: str, domain: str) -> str:
         v = self.get(table, method, domain)
-        cell = "no run" if v is None else (
-            f"{v[0]:.1f}" if math.isnan(v[1]) else f"{v[0]:.1f} ± {v[1]:.1f}")
+        cell = "no run" if v is None else pm(v[0], v[1])
         return f"{self.methods.get((table, method), method)} {cell}"
 
     def compare(self, table, a, b, domain, meaning) -> tuple[str, str]:

@@ -11,6 +11,11 @@ import pandas as pd
 from scipy import stats
 
 
+def pm(m: float, hw: float, fmt: str = ".1f") -> str:
+    """``mean ± half-width``, the mean alone where there is no interval."""
+    return f"{m:{fmt}}" if math.isnan(hw) else f"{m:{fmt}} ± {hw:{fmt}}"
+
+
 def mean_ci(values, confidence: float = 0.95) -> tuple[float, float, int]:
     """``(mean, half-width, n)``; the half-width is NaN with fewer than two values."""
     x = np.asarray(values, dtype=float)

@@ -28,7 +28,7 @@ from analysis.claims import Cells
 from analysis.claims import markdown as claims_markdown
 from analysis.collect import default_label, default_sources, domain_display, load_for_cli
 from analysis.paper_values import DOMAINS, paper_value
-from analysis.stats import (area_under_curve, best_performance, bold, final_performance,
+from analysis.stats import (area_under_curve, best_performance, bold, final_performance, pm,
                             steps_to_threshold)
 
 # The paper's four tables: their rows (method folder names; a label of None takes the
@@ -163,14 +163,9 @@ def bold_keys(values: dict, spec: dict) -> set:
     return chosen
 
 
-def _pm(m: float, hw: float, fmt: str = ".1f") -> str:
-    """``mean ± half-width``, the mean alone where there is no interval."""
-    return f"{m:{fmt}}" if math.isnan(hw) else f"{m:{fmt}} ± {hw:{fmt}}"
-
-
 def _fmt(v) -> str:
     if isinstance(v, tuple):
-        return _pm(v[0], v[1])
+        return pm(v[0], v[1])
     return "n/a" if v == "n/a" else "—"
 
 
@@ -268,10 +263,10 @@ def efficiency_table(df: pd.DataFrame, spec: dict) -> str:
                 th = float(threshold.iloc[0])
                 sm, shw, n, total = steps_to_threshold(sub, th)
                 level = f"{th * k:g}{'%' if k == 100 else ''}"
-                reach = f"{'—' if n == 0 else _pm(sm, shw, ',.0f')} ({n}/{total} reach {level})"
+                reach = f"{'—' if n == 0 else pm(sm, shw, ',.0f')} ({n}/{total} reach {level})"
             search = sub.drop_duplicates("run").search_steps
             search = f"{search.mean():,.0f}" if is_hts_cr(sub) and search.notna().any() else "—"
-            lines.append(f"| {spec['labels'][d]} | {label} | {_pm(m * k, hw * k)} | {reach} "
+            lines.append(f"| {spec['labels'][d]} | {label} | {pm(m * k, hw * k)} | {reach} "
                          f"| {search} |")
     return "\n".join(lines)
 
