@@ -19,7 +19,9 @@
 # left pay for the 8 first curricula of length 3 (3.3 T) and 2-3 of length 4, once PPO's
 # whole rollouts are counted, on every domain's default config:
 #   python -m runner.hts_cr_plan domain=<domain> [budget=<budget>]
-# prints "hts_cr plan: pairs=12/12 len3=8/24 len4=2/24 ..." (3 on the ant and HFO).
+# prints "hts_cr plan: pairs=12/12 len3=8/24 len4=3/24 ..." on every domain but the
+# point maze, where rounding each phase up to whole rollouts costs more of T: 2 of
+# length 4 (len4=2/24).
 name: hts_cr
 title: HTS-CR                # display only: the row's name in tables and figures
 sources: [0.0, 0.25, 0.5, 0.75]
