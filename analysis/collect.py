@@ -296,6 +296,13 @@ def default_sources() -> list[Path]:
     return [p for p in DEFAULT_SOURCES if p.is_dir()] or [Path("results/runs.csv")]
 
 
+def add_runs_argument(ap) -> None:
+    """The ``--runs`` option that ``make tables`` and ``make figures`` share."""
+    ap.add_argument("--runs", type=Path, nargs="+", default=None,
+                    help="folders of run folders (a run in two of them counts once), or a "
+                         "runs.csv written earlier; default: outputs and results/runs")
+
+
 def load_for_cli(source, command: str) -> tuple[pd.DataFrame, list[Skipped]]:
     """:func:`load` for the ``make tables`` / ``make figures`` CLIs: each skipped run on
     stderr, and no finished run stops the command before it writes anything."""

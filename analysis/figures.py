@@ -17,7 +17,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from analysis.collect import CONF, default_sources, load_for_cli, repo_config  # noqa: E402
+from analysis.collect import (CONF, add_runs_argument, default_sources,  # noqa: E402
+                              load_for_cli, repo_config)
 from analysis.stats import curves, final_performance, mean_ci  # noqa: E402
 from analysis.tables import TABLES, domain_info, resolve, scale_of  # noqa: E402
 from curriculum.noise import make_noise  # noqa: E402
@@ -156,9 +157,7 @@ def figure5_noise(out: Path, seed: int = 0) -> list[Path]:
 
 def main(argv=None) -> list[Path]:
     ap = argparse.ArgumentParser(description="Draw the paper's figures.")
-    ap.add_argument("--runs", type=Path, nargs="+", default=None,
-                    help="folders of run folders (a run in two of them counts once), or a "
-                         "runs.csv written earlier; default: outputs and results/runs")
+    add_runs_argument(ap)
     ap.add_argument("--out", type=Path, default=Path("results/figures"))
     args = ap.parse_args(argv)
     df, _ = load_for_cli(args.runs or default_sources(), "make figures")

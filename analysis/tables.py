@@ -26,7 +26,8 @@ import pandas as pd
 
 from analysis.claims import Cells
 from analysis.claims import markdown as claims_markdown
-from analysis.collect import default_label, default_sources, domain_display, load_for_cli
+from analysis.collect import (add_runs_argument, default_label, default_sources,
+                              domain_display, load_for_cli)
 from analysis.paper_values import DOMAINS, paper_value
 from analysis.stats import (area_under_curve, best_performance, bold, final_performance, pm,
                             steps_to_threshold)
@@ -330,9 +331,7 @@ def write_tables(df: pd.DataFrame, skipped, out: Path, command: str) -> list[Pat
 
 def main(argv=None) -> list[Path]:
     ap = argparse.ArgumentParser(description="Rebuild the paper's tables from run folders.")
-    ap.add_argument("--runs", type=Path, nargs="+", default=None,
-                    help="folders of run folders (a run in two of them counts once), or a "
-                         "runs.csv written earlier; default: outputs and results/runs")
+    add_runs_argument(ap)
     ap.add_argument("--out", type=Path, default=Path("results"))
     args = ap.parse_args(argv)
     named = args.runs is not None
