@@ -16,7 +16,8 @@ eval:
                               # sits well above the curve. 30: about 0.09, as the mazes
   metric: success
   deterministic: false        # the policy's own stochastic actions, the rule of every domain
-                              # (not measured here yet: scripts/eval_modes.py <run>)
+                              # (scripts/eval_modes.py, Uniform seed 100 at 614k: greedy 0.187
+                              # sd 0.034, stochastic 0.133 sd 0.056; docs/design.md, "Evaluation")
   threshold: 0.8                # sample efficiency: env steps to first reach this
 workers: 8
 friction:

@@ -13,7 +13,8 @@ eval:
   episodes: 30                # starts uniform over the free space
   metric: success
   deterministic: false        # the policy's own stochastic actions, the rule of every domain
-                              # (not measured here yet: scripts/eval_modes.py <run>)
+                              # (scripts/eval_modes.py, Uniform seed 100 at 1.2M: greedy 0.840
+                              # sd 0.025, stochastic 0.833 sd 0.021; docs/design.md, "Evaluation")
   threshold: 0.8                # sample efficiency: env steps to first reach this
 workers: 8
 friction:

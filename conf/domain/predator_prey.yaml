@@ -25,7 +25,8 @@ eval:
                               # 30 divides it by 1.7. The checks in results/checks/ used 10
   metric: survival
   deterministic: false        # the policy's own stochastic actions, the rule of every domain
-                              # (not measured here yet: scripts/eval_modes.py <run>)
+                              # (scripts/eval_modes.py, Uniform seed 100 at 600k: greedy 95.5
+                              # sd 1.9, stochastic 97.1 sd 3.1 steps; docs/design.md, "Evaluation")
   threshold: 175                # sample efficiency: env steps to first reach this
 workers: 8
 friction:
