@@ -3,8 +3,8 @@
     python -m analysis.tables [--runs outputs] [--out results]
 
 Writes ``results/runs.csv`` (every evaluation of every finished run, tidy) and, per
-table, ``results/tables/<name>.md`` (ours, the paper's, the difference, and the runs
-skipped) and ``<name>.tex``; beside them ``aggregate.md`` (across domains,
+table, ``results/tables/<name>.md`` (ours, the paper's, the difference, the ordering of the
+methods against the paper's, and the runs skipped) and ``<name>.tex``; beside them ``aggregate.md`` (across domains,
 ``analysis.aggregate``) and ``claims.md`` (the paper's claims about its ablations, each
 decided by one rule, ``analysis.claims``). A cell is the best performance (the highest point of the
 across-seed mean curve) as mean ± 95% CI half-width over seeds, with the seed count;
@@ -29,8 +29,8 @@ from analysis.claims import markdown as claims_markdown
 from analysis.collect import (add_runs_argument, default_label, default_sources,
                               domain_display, load_for_cli)
 from analysis.paper_values import DOMAINS, paper_value
-from analysis.stats import (area_under_curve, best_performance, bold, final_performance, pm,
-                            steps_to_threshold)
+from analysis.stats import (area_under_curve, best_performance, bold, final_performance, order,
+                            pm, steps_to_threshold)
 
 # The paper's four tables: their rows (method folder names; a label of None takes the
 # method's title from its runs' config.yaml) and the paper's domains. Domain labels and
@@ -231,6 +231,50 @@ def difference(ours: dict, paper: dict) -> dict:
     return out
 
 
+def ranked(values: dict, labels: dict) -> str:
+    """``A > B = C``: the methods by mean, highest first; ``=`` where two means print the
+    same."""
+    keys = sorted(values, key=lambda k: -values[k][0])
+    out = labels[keys[0]]
+    for a, b in zip(keys, keys[1:]):
+        out += (" = " if _fmt((values[a][0], math.nan)) == _fmt((values[b][0], math.nan))
+                else " > ") + labels[b]
+    return out
+
+
+def ordering_table(ours: dict, paper: dict, spec: dict) -> str:
+    """Per domain (per method group where the table has groups), over the methods with a
+    value both here and in the paper: each side's order by mean, Kendall's tau-b between
+    the two sets of means, and the method pairs whose intervals the paper separates: how
+    many this reproduction separates the same way, the other way, or not at all."""
+    from scipy.stats import kendalltau
+    labels = dict(spec["rows"])
+    lines = ["| Domain | The paper, by mean | This reproduction, by mean | Kendall τ "
+             "| Pairs the paper separates: same / reversed / overlapping here |",
+             "|---|---|---|---|---|"]
+    for d in spec["domains"]:
+        for group in spec["groups"] or [tuple(m for m, _ in spec["rows"])]:
+            both = [m for m in group if isinstance(ours.get((m, d)), tuple)
+                    and isinstance(paper.get((m, d)), tuple)]
+            if len(both) < 2:
+                continue
+            mine = {m: ours[m, d] for m in both}
+            theirs = {m: paper[m, d] for m in both}
+            tau = kendalltau([theirs[m][0] for m in both], [mine[m][0] for m in both]).statistic
+            counts = {"same": 0, "reversed": 0, "overlap": 0}
+            for i, a in enumerate(both):
+                for b in both[i + 1:]:
+                    want = order(theirs[a], theirs[b])
+                    if want != "overlap":
+                        got = order(mine[a], mine[b])
+                        counts["overlap" if got == "overlap" else
+                               "same" if got == want else "reversed"] += 1
+            lines.append(f"| {spec['labels'][d]} | {ranked(theirs, labels)} "
+                         f"| {ranked(mine, labels)} | {'—' if math.isnan(tau) else f'{tau:+.2f}'} "
+                         f"| {counts['same']} / {counts['reversed']} / {counts['overlap']} |")
+    return "\n".join(lines) if len(lines) > 2 else "no domain has two such methods yet"
+
+
 def env_steps_column(df: pd.DataFrame, spec: dict) -> dict:
     """Each method's env steps per run over the budget T, mean over its runs on every
     domain of the table (HTS-CR: its search and its final run together)."""
@@ -310,7 +354,13 @@ def write_tables(df: pd.DataFrame, skipped, out: Path, command: str) -> list[Pat
                          else None),
                 "", "## The paper", "", markdown(paper, spec, bold_keys(paper, spec), False),
                 "", "## Difference (ours − paper, means)", "",
-                markdown(difference(ours, paper), spec, set(), False), ""]
+                markdown(difference(ours, paper), spec, set(), False), "",
+                "## Ordering against the paper", "",
+                "Over the methods with a value here and in the paper: each side's order by "
+                "mean (`=`: the same printed mean), Kendall's tau-b between the two "
+                "(— where one side ties throughout), and the pairs of methods whose "
+                "intervals the paper separates, by how this reproduction orders them.", "",
+                ordering_table(ours, paper, spec), ""]
         if name == "sota":
             text += ["## Sample efficiency (beyond the paper)", "",
                      "Area under the curve: the evaluation curve's mean over the run, in the "

@@ -130,6 +130,26 @@ def test_rebolding_the_papers_values_gives_the_papers_bold_cells(name):
     assert set(PAPER_BOLD[name]) == set(PAPER[name])
 
 
+def test_the_ordering_against_the_paper_counts_pairs_by_their_intervals():
+    spec = {"rows": [("a", "A"), ("b", "B"), ("c", "C"), ("d", "D")], "domains": ["x", "y"],
+            "groups": None, "labels": {"x": "X", "y": "Y"}}
+    paper = {("a", "x"): (90, 1), ("b", "x"): (80, 1), ("c", "x"): (70, 1),
+             ("d", "x"): (60, 1), ("a", "y"): (50, 1), ("b", "y"): (40, 1)}
+    # x: a-b reversed, a-c overlapping here, b-c as in the paper; d has no value of ours
+    # and is left out; y: every mean tied here
+    ours = {("a", "x"): (70, 1), ("b", "x"): (85, 1), ("c", "x"): (69, 2), ("d", "x"): None,
+            ("a", "y"): (100, 0), ("b", "y"): (100, 0)}
+    rows = tables.ordering_table(ours, paper, spec).splitlines()[2:]
+    assert rows[0] == "| X | A > B > C | B > A > C | +0.33 | 1 / 1 / 1 |"
+    assert rows[1] == "| Y | A > B | A = B | — | 0 / 0 / 1 |"
+    # in a table of method pairs, each pair is ordered on its own
+    pairs = {**spec, "groups": [("a", "b"), ("c", "d")]}
+    paper[("d", "x")], ours[("d", "x")] = (60, 1), (90, 1)
+    rows = tables.ordering_table(ours, paper, pairs).splitlines()[2:]
+    assert rows[:2] == ["| X | A > B | B > A | -1.00 | 0 / 1 / 0 |",
+                        "| X | C > D | D > C | -1.00 | 0 / 1 / 0 |"]
+
+
 def test_golden_sota_table(tmp_path):
     synthetic(tmp_path)
     df, skipped = collect(tmp_path)
