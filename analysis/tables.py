@@ -153,11 +153,16 @@ def cells(df: pd.DataFrame, spec: dict) -> dict:
     return out
 
 
+def method_groups(spec: dict) -> list[tuple]:
+    """The sets of methods a table compares among themselves: its method pairs, or all
+    its rows."""
+    return spec["groups"] or [tuple(m for m, _ in spec["rows"])]
+
+
 def bold_keys(values: dict, spec: dict) -> set:
     chosen = set()
     for domain in spec["domains"]:
-        groups = spec["groups"] or [tuple(m for m, _ in spec["rows"])]
-        for group in groups:
+        for group in method_groups(spec):
             col = {m: values[m, domain][:2] for m in group
                    if isinstance(values.get((m, domain)), tuple)}
             chosen |= {(m, domain) for m in bold(col)}
@@ -237,7 +242,7 @@ def ranked(values: dict, labels: dict) -> str:
     keys = sorted(values, key=lambda k: -values[k][0])
     out = labels[keys[0]]
     for a, b in zip(keys, keys[1:]):
-        out += (" = " if _fmt((values[a][0], math.nan)) == _fmt((values[b][0], math.nan))
+        out += (" = " if pm(values[a][0], math.nan) == pm(values[b][0], math.nan)
                 else " > ") + labels[b]
     return out
 
@@ -253,7 +258,7 @@ def ordering_table(ours: dict, paper: dict, spec: dict) -> str:
              "| Pairs the paper separates: same / reversed / overlapping here |",
              "|---|---|---|---|---|"]
     for d in spec["domains"]:
-        for group in spec["groups"] or [tuple(m for m, _ in spec["rows"])]:
+        for group in method_groups(spec):
             both = [m for m in group if isinstance(ours.get((m, d)), tuple)
                     and isinstance(paper.get((m, d)), tuple)]
             if len(both) < 2:
