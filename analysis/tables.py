@@ -5,9 +5,10 @@
 Writes ``results/runs.csv`` (every evaluation of every finished run, tidy) and, per
 table, ``results/tables/<name>.md`` (ours, the paper's, the difference, the ordering of
 the methods against the paper's, and the runs skipped) and ``<name>.tex``; beside them
-``aggregate.md`` (across domains, ``analysis.aggregate``) and ``claims.md`` (the paper's claims about its ablations, each
-decided by one rule, ``analysis.claims``). A cell is the best performance (the highest point of the
-across-seed mean curve) as mean ± 95% CI half-width over seeds, with the seed count;
+``aggregate.md`` (across domains, ``analysis.aggregate``) and ``claims.md`` (the paper's
+claims about its ablations, each decided by one rule, ``analysis.claims``). A cell is the
+best performance (the highest point of the across-seed mean curve) as mean ± 95% CI
+half-width over seeds, with the seed count;
 HTS-CR's cell is its final performance (each seed's last evaluation), as in the paper.
 Bold marks every entry whose interval overlaps the best entry's (per column, or per
 method pair in the multiprocessing table), the paper's rule. ``n/a``: the method does
