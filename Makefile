@@ -3,10 +3,12 @@ PY      := .venv/bin/python
 STAMP   := .venv/.installed
 export MUJOCO_GL ?= disable
 
-.PHONY: help install run test test-full bench tables figures archive restore slurm-check clean
+.PHONY: help install run test test-full bench tables figures archive restore status slurm-check clean
 # unset: outputs/ and its archive results/runs/ (a run in both counts once), or the
 # committed aggregate results/runs.csv where neither is there; or folders / a runs.csv
 RUNS    ?=
+# the sweep plans `make status` reports on, the comparison first
+PLANS   := results/plans/table_sota.txt $(filter-out results/plans/table_sota.txt,$(sort $(wildcard results/plans/*.txt)))
 
 help:  ## list the targets
 	@grep -E '^[a-z-]+:.*##' $(MAKEFILE_LIST) | awk -F':.*## ' '{printf "  make %-10s %s\n", $$1, $$2}'
@@ -44,6 +46,9 @@ archive: $(STAMP)  ## copy finished runs' small files (and unfinished HTS-CR sea
 
 restore: $(STAMP)  ## on a fresh machine: bring results/runs/ back into outputs/, so sweeps skip and continue
 	$(PY) scripts/archive.py --restore
+
+status: $(STAMP)  ## where each sweep of results/plans/ stands (done, started, to do, core-hours left), into results/sweep_status.md
+	$(PY) scripts/sweep_status.py --plan $(PLANS) --out results/sweep_status.md
 
 slurm-check: $(STAMP)  ## a one-node Slurm here (root; apt), a 4-run sweep through it, checked (not in make test)
 	PY=$(PY) scripts/slurm_check.sh

@@ -1,43 +1,270 @@
-"""Where a sweep stands: per domain and method, runs finished / running / other, their
-wall times and commits, from each run folder's ``meta.json``:
+"""Where a sweep stands, from each run folder's ``meta.json`` under ``outputs/`` and the
+archive ``results/runs/`` (a run in both counts once):
 
-    python scripts/sweep_status.py [outputs]"""
+    python scripts/sweep_status.py [roots ...]                  # every run found
+    python scripts/sweep_status.py --plan results/plans/*.txt   # what each plan has left
+    make status                                                 # every plan, into results/sweep_status.md
+
+Without a plan: per domain and method, the runs finished and not, their commits and wall
+times. A plan is a text file of sweep commands, one a line, each the overrides of a
+``python train.py -m ...`` (``#`` starts a comment); the runs it names are expanded as
+Hydra's sweeper does (the experiment's ``hydra.sweeper.params``, the line's overrides
+winning) and composed, so a method that does not apply to a domain (RCG on HFO) is left
+out as the sweep skips it. Per domain and method it prints the runs done, started (a
+folder that has not finished: its last checkpoint's step, or the scores an HTS-CR search
+has finished) and to do, with the core-hours left at the mean wall time of the cell's
+finished runs, or (``~``) at its domain's mean wall time per budget T where none has
+finished (``?`` where the domain has no finished run)."""
 
 from __future__ import annotations
 
 import argparse
+import itertools
 import json
 import sys
 from collections import defaultdict
+from dataclasses import dataclass, field
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+from omegaconf import OmegaConf
+
+REPO = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO))
 
 from runner.folder import run_folders  # noqa: E402
 
+ROOTS = (REPO / "outputs", REPO / "results" / "runs")
 
-def main(argv=None) -> dict:
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("root", type=Path, nargs="?", default=Path("outputs"))
-    args = ap.parse_args(argv)
-    rows = defaultdict(lambda: {"finished": [], "other": [], "commits": set(), "wall": []})
-    for run in run_folders(args.root):
-        meta = json.loads((run / "meta.json").read_text())
-        r = rows[run.parts[-3], run.parts[-2]]
-        seed = run.name.split("=", 1)[1]
-        if meta.get("status") == "finished":
-            r["finished"].append(seed)
-            r["wall"].append(float(meta.get("wall_seconds", "nan")))
+
+@dataclass
+class Cell:
+    """One domain and method: its planned seeds and where each stands."""
+    done: list[str] = field(default_factory=list)
+    started: list[str] = field(default_factory=list)   # "seed (how far)"
+    todo: list[str] = field(default_factory=list)
+    wall: list[float] = field(default_factory=list)
+    commits: set[str] = field(default_factory=set)
+    left: float = 0.0          # the fraction of a run still to train, summed over seeds
+    scale: float = 1.0         # a run's env steps in budgets T (HTS-CR: its 10 T)
+
+
+def plan_lines(path: Path) -> list[list[str]]:
+    """A plan file's sweep commands, each as its list of overrides."""
+    lines = []
+    for line in Path(path).read_text().splitlines():
+        line = line.split("#", 1)[0].strip()
+        if line:
+            lines.append(line.split())
+    return lines
+
+
+def expand(overrides: list[str]) -> list[list[str]]:
+    """The runs one ``train.py -m`` command makes: its experiment's sweep parameters with
+    the command line's overrides winning, as the cartesian product of their values."""
+    from hydra.core.override_parser.overrides_parser import OverridesParser
+    parser = OverridesParser.create()
+    params: dict[str, str] = {}
+    for o in parser.parse_overrides(overrides):
+        if o.key_or_group == "experiment":
+            exp = OmegaConf.load(REPO / "conf" / "experiment" / f"{o.value()}.yaml")
+            sweep = OmegaConf.select(exp, "hydra.sweeper.params") or {}
+            params.update({k: f"{k}={v}" for k, v in   # ${domain.workers} kept as written
+                           OmegaConf.to_container(sweep, resolve=False).items()})
+    fixed = []
+    for line in overrides:  # the command line wins over the experiment's parameters
+        o = parser.parse_overrides([line])[0]
+        if o.key_or_group == "experiment" or not o.is_sweep_override():
+            params.pop(o.key_or_group, None)
+            fixed.append(line)
         else:
-            r["other"].append(f"{seed}:{meta.get('status')}")
-        r["commits"].add(str(meta.get("git_commit"))[:7] + ("+dirty" if meta.get("git_dirty") else ""))
-    print("| domain | method | finished (seeds) | not finished | commits | wall time per run |")
-    print("|---|---|---|---|---|---|")
-    for (domain, method), r in sorted(rows.items()):
-        wall = (f"{min(r['wall']):.0f}-{max(r['wall']):.0f} s" if r["wall"] else "—")
-        print(f"| {domain} | {method} | {len(r['finished'])} ({','.join(r['finished'])}) | "
-              f"{' '.join(r['other']) or '—'} | {', '.join(sorted(r['commits']))} | {wall} |")
-    return dict(rows)
+            params[o.key_or_group] = line
+    axes = [[f"{o.key_or_group}={v}" for v in o.sweep_string_iterator()]
+            for o in parser.parse_overrides(list(params.values()))]
+    return [fixed + list(combo) for combo in itertools.product(*axes)]
+
+
+def planned(plans: list[Path]) -> list[tuple[Path, str | None, float]]:
+    """Every run the plans name, once: its folder below ``outputs/``, why its method
+    does not apply to its domain (``None`` where it does; the sweep skips it otherwise)
+    and its env steps in budgets T (HTS-CR's ``budget_multiplier``, else 1)."""
+    from runner.compose import compose_all
+    from runner.methods import METHODS
+    runs = [run for p in plans for line in plan_lines(p) for run in expand(line)]
+    seen, out = set(), []
+    for cfg in compose_all(["progress_bar=false", *run] for run in runs):
+        rel = Path(cfg.out_dir).relative_to("outputs")
+        if rel not in seen:
+            seen.add(rel)
+            out.append((rel, METHODS[cfg.baseline.name].applies(cfg.domain),
+                        float(OmegaConf.select(cfg, "baseline.budget_multiplier") or 1)))
+    return out
+
+
+def _read_meta(folder: Path) -> dict | None:
+    try:
+        return json.loads((folder / "meta.json").read_text())
+    except (OSError, ValueError):
+        return None
+
+
+def progress(folder: Path, meta: dict, scale: float = 1.0) -> tuple[str, float]:
+    """How far an unfinished run got, in words, and the fraction of it still to train
+    (an HTS-CR search: of its ``scale`` budgets, from the env steps its finished scores
+    spent)."""
+    total = float(meta.get("total_steps") or 0)
+    search = folder / "hts_cr_search.csv"
+    if search.exists():
+        import pandas as pd
+        scores = pd.read_csv(search)
+        spent = float(scores.env_steps.iloc[-1]) if len(scores) else 0.0
+        left = max(0.0, 1.0 - spent / (scale * total)) if total > 0 else 1.0
+        return f"{len(scores)} scores, {spent / 1e6:.1f}M steps", left
+    latest = folder / "ckpt" / "latest"
+    if latest.exists() and total > 0:
+        step = int(latest.read_text().strip().split("_")[-1])
+        return f"{step / 1e6:.2f}M of {total / 1e6:.2f}M", 1.0 - step / total
+    return str(meta.get("status")), 1.0
+
+
+def state(rel: Path, roots) -> tuple[str, dict | None, Path | None]:
+    """``done`` where any root holds the run finished, else ``started`` where one holds
+    its folder, else ``todo``; with that copy's meta and folder."""
+    found = []
+    for root in roots:
+        meta = _read_meta(Path(root) / rel)
+        if meta is not None:
+            if meta.get("status") == "finished":
+                return "done", meta, Path(root) / rel
+            found.append((meta, Path(root) / rel))
+    if found:
+        return "started", *found[0]
+    return "todo", None, None
+
+
+def _add(cell: Cell, seed: str, kind: str, meta: dict | None, folder: Path | None) -> None:
+    if kind == "done":
+        cell.done.append(seed)
+        cell.wall.append(float(meta.get("wall_seconds", "nan")))
+        cell.commits.add(str(meta.get("git_commit"))[:7] + ("+dirty" if meta.get("git_dirty") else ""))
+    elif kind == "started":
+        how, left = progress(folder, meta, cell.scale)
+        cell.started.append(f"{seed} ({how})")
+        cell.left += left
+    else:
+        cell.todo.append(seed)
+        cell.left += 1.0
+
+
+def status(plans: list[Path], roots=ROOTS, runs=None) -> dict[tuple[str, str], Cell]:
+    """Per (domain, method) of the plans, where its runs stand (``runs``: the plans'
+    :func:`planned` runs, where known already)."""
+    cells: dict[tuple[str, str], Cell] = defaultdict(Cell)
+    for rel, not_applicable, scale in (planned(plans) if runs is None else runs):
+        if not_applicable is None:
+            domain, method, seed = rel.parts[0], rel.parts[1], rel.parts[2].split("=", 1)[1]
+            cells[domain, method].scale = scale
+            _add(cells[domain, method], seed, *state(rel, roots))
+    return dict(cells)
+
+
+def found(roots=ROOTS) -> dict[tuple[str, str], Cell]:
+    """Per (domain, method), every run folder under the roots."""
+    cells: dict[tuple[str, str], Cell] = defaultdict(Cell)
+    rels = sorted({f.relative_to(root) for root in roots for f in run_folders(root)})
+    for rel in rels:
+        _add(cells[rel.parts[0], rel.parts[1]], rel.parts[2].split("=", 1)[1], *state(rel, roots))
+    return dict(cells)
+
+
+def _per_budget(cells: dict[tuple[str, str], Cell]) -> dict[str, float]:
+    """Per domain, the mean wall time of its finished runs per budget T (an HTS-CR run
+    counts its 10 T)."""
+    walls = defaultdict(list)
+    for (domain, _), c in cells.items():
+        walls[domain] += [w / c.scale for w in c.wall if w == w]
+    return {d: sum(w) / len(w) for d, w in walls.items() if w}
+
+
+def _hours_left(cell: Cell, domain: str, per_budget: dict[str, float]) -> tuple[float | None, str]:
+    """The core-hours a cell has left, at the mean wall time of its finished runs, or
+    (marked ``~``) where none has finished, at its domain's mean per budget T times the
+    cell's budgets; ``None`` where neither is known."""
+    if cell.left == 0:
+        return 0.0, ""
+    walls = [w for w in cell.wall if w == w]
+    if walls:
+        return cell.left * sum(walls) / len(walls) / 3600, ""
+    if domain in per_budget:
+        return cell.left * per_budget[domain] * cell.scale / 3600, "~"
+    return None, ""
+
+
+def summary(cells: dict[tuple[str, str], Cell], per_budget: dict[str, float] | None) -> str:
+    """Runs done of those named and, with ``per_budget``, the core-hours left."""
+    done = sum(len(c.done) for c in cells.values())
+    total = done + sum(len(c.started) + len(c.todo) for c in cells.values())
+    text = f"{done} of {total} runs done"
+    if per_budget is not None:
+        left = {k: _hours_left(c, k[0], per_budget)[0] for k, c in cells.items()}
+        unknown = [f"{d}/{m}" for (d, m), h in left.items() if h is None]
+        text += (f"; about {sum(h for h in left.values() if h):.0f} core-hours left "
+                 "(~: from the domain's finished runs, per budget T)")
+        if unknown:
+            text += f", and {len(unknown)} cells with no estimate ({', '.join(unknown)})"
+    return text + "."
+
+
+def table(cells: dict[tuple[str, str], Cell], per_budget: dict[str, float] | None = None) -> str:
+    """The cells as a markdown table; with ``per_budget`` (a plan's), the core-hours
+    each has left."""
+    head = ("| domain | method | done | started | to do | wall time per run | commits |"
+            + (" core-hours left |" if per_budget is not None else ""))
+    lines = [head, "|" + "---|" * head.count(" |")]
+    for (domain, method), c in sorted(cells.items()):
+        wall = (f"{min(c.wall):.0f}-{max(c.wall):.0f} s" if c.wall else "—")
+        row = (f"| {domain} | {method} | {len(c.done)} ({','.join(c.done) or '—'}) | "
+               f"{', '.join(c.started) or '—'} | {','.join(c.todo) or '—'} | {wall} | "
+               f"{', '.join(sorted(c.commits)) or '—'} |")
+        if per_budget is not None:
+            hours, mark = _hours_left(c, domain, per_budget)
+            row += " ? |" if hours is None else f" {mark}{hours:.1f} |"
+        lines.append(row)
+    return "\n".join(lines + ["", summary(cells, per_budget)])
+
+
+def report(plans: list[Path], roots=ROOTS) -> str:
+    """Every plan's table, then all of them together (a run two plans name counts
+    once). A domain's cost per budget comes from every plan's finished runs, so an
+    ablation's new cells are costed from the comparison's."""
+    runs = {p: planned([p]) for p in plans}
+    unique = list({rel: (rel, *rest) for r in runs.values() for rel, *rest in r}.values())
+    overall = status(plans, roots, unique)
+    per_budget = _per_budget(overall)
+    from runner.io import now
+    parts = ["# Where the sweeps stand\n",
+             f"Written by `make status` (`scripts/sweep_status.py`) at {now()} from the run "
+             "folders under `outputs/` and `results/runs/`; each plan file holds its sweep "
+             "commands. Core-hours at a core per run.\n"]
+    for p in plans:
+        name = p.resolve().relative_to(REPO) if p.resolve().is_relative_to(REPO) else p
+        parts += [f"## {p.stem} (`{name}`)\n",
+                  table(status([p], roots, runs[p]), per_budget) + "\n"]
+    parts += ["## All plans\n", summary(overall, per_budget)]
+    return "\n".join(parts)
+
+
+def main(argv=None) -> str:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("roots", type=Path, nargs="*", default=list(ROOTS))
+    ap.add_argument("--plan", type=Path, nargs="+", default=[],
+                    help="plan files (one table each)")
+    ap.add_argument("--out", type=Path, help="also write the report here (markdown)")
+    args = ap.parse_args(argv)
+    text = report(args.plan, args.roots) if args.plan else table(found(args.roots))
+    print(text)
+    if args.out:
+        args.out.write_text(text + "\n")
+    return text
 
 
 if __name__ == "__main__":

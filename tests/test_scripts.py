@@ -99,3 +99,49 @@ def test_bench_eval_times_one_evaluation_and_a_whole_run_both_ways(capsys):
     assert out[1].split()[:2] == ["gridworld", "50"] and out[1].endswith("x")
     assert out[2].startswith("whole run (domain=gridworld algorithm=target budget=smoke "
                              "seed=0): sequential ") and "speed-up" in out[2]
+
+
+def test_sweep_status_expands_a_plan_and_costs_what_is_left(tmp_path):
+    import json
+    sys.path.insert(0, "scripts")
+    try:
+        from sweep_status import _hours_left, _per_budget, report, status
+    finally:
+        sys.path.pop(0)
+
+    def meta(root, rel, **kw):
+        (root / rel).mkdir(parents=True)
+        (root / rel / "meta.json").write_text(json.dumps(kw))
+        return root / rel
+
+    outputs, archive = tmp_path / "outputs", tmp_path / "runs"
+    meta(outputs, "gridworld/friction_sampling/seed=0", status="finished", wall_seconds=100,
+         git_commit="abcdef0123")
+    started = meta(outputs, "gridworld/friction_sampling/seed=1", status="running",
+                   total_steps=1_000_000)
+    (started / "ckpt").mkdir()
+    (started / "ckpt/latest").write_text("step_000000250000\n")
+    meta(archive, "gridworld/rcg/seed=1", status="finished", wall_seconds=200, git_commit="1234567")
+    search = meta(archive, "gridworld/hts_cr/seed=1", status="running", total_steps=1_000_000)
+    (search / "hts_cr_search.csv").write_text("evaluation,env_steps\n0,1000000\n1,2500000\n")
+    # the command line's seeds win over the experiment's range(0,5); RCG is n/a on HFO
+    plan = tmp_path / "plan.txt"
+    plan.write_text("# a comment\n+experiment=table_sota domain=gridworld,hfo "
+                    "algorithm=friction,rcg,hts_cr seed=0,1  # two seeds\n")
+    cells = status([plan], (outputs, archive))
+    assert sorted(cells) == [("gridworld", "friction_sampling"), ("gridworld", "hts_cr"),
+                             ("gridworld", "rcg"), ("hfo", "friction_sampling"),
+                             ("hfo", "hts_cr")]
+    fs, rcg, hts = (cells["gridworld", m] for m in ("friction_sampling", "rcg", "hts_cr"))
+    assert (fs.done, fs.started, fs.todo) == (["0"], ["1 (0.25M of 1.00M)"], [])
+    assert (rcg.done, rcg.todo, hts.todo, hts.scale) == (["1"], ["0"], ["0"], 10.0)
+    assert hts.started == ["1 (2 scores, 2.5M steps)"]  # a quarter of its 10 T
+    per_budget = _per_budget(cells)
+    assert per_budget == {"gridworld": 150.0}
+    assert _hours_left(fs, "gridworld", per_budget) == (0.75 * 100 / 3600, "")
+    assert _hours_left(rcg, "gridworld", per_budget) == (200 / 3600, "")
+    assert _hours_left(hts, "gridworld", per_budget) == (1.75 * 10 * 150 / 3600, "~")
+    assert _hours_left(cells["hfo", "hts_cr"], "hfo", per_budget) == (None, "")
+    text = report([plan], (outputs, archive))
+    assert "| gridworld | hts_cr | 0 (—) | 1 (2 scores, 2.5M steps) | 0 | — | — | ~0.7 |" in text
+    assert "2 of 10 runs done" in text and "2 cells with no estimate" in text
