@@ -20,7 +20,6 @@ from __future__ import annotations
 
 import argparse
 import itertools
-import json
 import sys
 from collections import defaultdict
 from dataclasses import dataclass, field
@@ -32,6 +31,7 @@ REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 
 from runner.folder import run_folders  # noqa: E402
+from runner.io import now, read_json  # noqa: E402
 
 ROOTS = (REPO / "outputs", REPO / "results" / "runs")
 
@@ -63,16 +63,16 @@ def expand(overrides: list[str]) -> list[list[str]]:
     the command line's overrides winning, as the cartesian product of their values."""
     from hydra.core.override_parser.overrides_parser import OverridesParser
     parser = OverridesParser.create()
+    parsed = parser.parse_overrides(overrides)
     params: dict[str, str] = {}
-    for o in parser.parse_overrides(overrides):
+    for o in parsed:
         if o.key_or_group == "experiment":
             exp = OmegaConf.load(REPO / "conf" / "experiment" / f"{o.value()}.yaml")
             sweep = OmegaConf.select(exp, "hydra.sweeper.params") or {}
             params.update({k: f"{k}={v}" for k, v in   # ${domain.workers} kept as written
                            OmegaConf.to_container(sweep, resolve=False).items()})
     fixed = []
-    for line in overrides:  # the command line wins over the experiment's parameters
-        o = parser.parse_overrides([line])[0]
+    for line, o in zip(overrides, parsed):  # the command line's win over the experiment's
         if o.key_or_group == "experiment" or not o.is_sweep_override():
             params.pop(o.key_or_group, None)
             fixed.append(line)
@@ -102,7 +102,7 @@ def planned(plans: list[Path]) -> list[tuple[Path, str | None, float]]:
 
 def _read_meta(folder: Path) -> dict | None:
     try:
-        return json.loads((folder / "meta.json").read_text())
+        return read_json(folder / "meta.json")
     except (OSError, ValueError):
         return None
 
@@ -144,7 +144,8 @@ def state(rel: Path, roots) -> tuple[str, dict | None, Path | None]:
 def _add(cell: Cell, seed: str, kind: str, meta: dict | None, folder: Path | None) -> None:
     if kind == "done":
         cell.done.append(seed)
-        cell.wall.append(float(meta.get("wall_seconds", "nan")))
+        if "wall_seconds" in meta:
+            cell.wall.append(float(meta["wall_seconds"]))
         cell.commits.add(str(meta.get("git_commit"))[:7] + ("+dirty" if meta.get("git_dirty") else ""))
     elif kind == "started":
         how, left = progress(folder, meta, cell.scale)
@@ -155,25 +156,27 @@ def _add(cell: Cell, seed: str, kind: str, meta: dict | None, folder: Path | Non
         cell.left += 1.0
 
 
-def status(plans: list[Path], roots=ROOTS, runs=None) -> dict[tuple[str, str], Cell]:
-    """Per (domain, method) of the plans, where its runs stand (``runs``: the plans'
-    :func:`planned` runs, where known already)."""
+def _cells(entries) -> dict[tuple[str, str], Cell]:
+    """Per (domain, method), the runs of ``entries``: (folder below ``outputs/``, budgets
+    T of a run, :func:`state`)."""
     cells: dict[tuple[str, str], Cell] = defaultdict(Cell)
-    for rel, not_applicable, scale in (planned(plans) if runs is None else runs):
-        if not_applicable is None:
-            domain, method, seed = rel.parts[0], rel.parts[1], rel.parts[2].split("=", 1)[1]
-            cells[domain, method].scale = scale
-            _add(cells[domain, method], seed, *state(rel, roots))
+    for rel, scale, where in entries:
+        cell = cells[rel.parts[0], rel.parts[1]]
+        cell.scale = scale
+        _add(cell, rel.parts[2].split("=", 1)[1], *where)
     return dict(cells)
+
+
+def status(plans: list[Path], roots=ROOTS) -> dict[tuple[str, str], Cell]:
+    """Per (domain, method) of the plans, where its runs stand."""
+    return _cells((rel, scale, state(rel, roots))
+                  for rel, not_applicable, scale in planned(plans) if not_applicable is None)
 
 
 def found(roots=ROOTS) -> dict[tuple[str, str], Cell]:
     """Per (domain, method), every run folder under the roots."""
-    cells: dict[tuple[str, str], Cell] = defaultdict(Cell)
     rels = sorted({f.relative_to(root) for root in roots for f in run_folders(root)})
-    for rel in rels:
-        _add(cells[rel.parts[0], rel.parts[1]], rel.parts[2].split("=", 1)[1], *state(rel, roots))
-    return dict(cells)
+    return _cells((rel, 1.0, state(rel, roots)) for rel in rels)
 
 
 def _per_budget(cells: dict[tuple[str, str], Cell]) -> dict[str, float]:
@@ -181,7 +184,7 @@ def _per_budget(cells: dict[tuple[str, str], Cell]) -> dict[str, float]:
     counts its 10 T)."""
     walls = defaultdict(list)
     for (domain, _), c in cells.items():
-        walls[domain] += [w / c.scale for w in c.wall if w == w]
+        walls[domain] += [w / c.scale for w in c.wall]
     return {d: sum(w) / len(w) for d, w in walls.items() if w}
 
 
@@ -191,9 +194,8 @@ def _hours_left(cell: Cell, domain: str, per_budget: dict[str, float]) -> tuple[
     cell's budgets; ``None`` where neither is known."""
     if cell.left == 0:
         return 0.0, ""
-    walls = [w for w in cell.wall if w == w]
-    if walls:
-        return cell.left * sum(walls) / len(walls) / 3600, ""
+    if cell.wall:
+        return cell.left * sum(cell.wall) / len(cell.wall) / 3600, ""
     if domain in per_budget:
         return cell.left * per_budget[domain] * cell.scale / 3600, "~"
     return None, ""
@@ -236,11 +238,12 @@ def report(plans: list[Path], roots=ROOTS) -> str:
     """Every plan's table, then all of them together (a run two plans name counts
     once). A domain's cost per budget comes from every plan's finished runs, so an
     ablation's new cells are costed from the comparison's."""
-    runs = {p: planned([p]) for p in plans}
-    unique = list({rel: (rel, *rest) for r in runs.values() for rel, *rest in r}.values())
-    overall = status(plans, roots, unique)
+    runs = {p: [(rel, scale) for rel, not_applicable, scale in planned([p])
+                if not_applicable is None] for p in plans}
+    unique = dict(run for r in runs.values() for run in r)
+    states = {rel: state(rel, roots) for rel in unique}   # each run's folders read once
+    overall = _cells((rel, scale, states[rel]) for rel, scale in unique.items())
     per_budget = _per_budget(overall)
-    from runner.io import now
     parts = ["# Where the sweeps stand\n",
              f"Written by `make status` (`scripts/sweep_status.py`) at {now()} from the run "
              "folders under `outputs/` and `results/runs/`; each plan file holds its sweep "
@@ -248,7 +251,8 @@ def report(plans: list[Path], roots=ROOTS) -> str:
     for p in plans:
         name = p.resolve().relative_to(REPO) if p.resolve().is_relative_to(REPO) else p
         parts += [f"## {p.stem} (`{name}`)\n",
-                  table(status([p], roots, runs[p]), per_budget) + "\n"]
+                  table(_cells((rel, scale, states[rel]) for rel, scale in runs[p]),
+                        per_budget) + "\n"]
     parts += ["## All plans\n", summary(overall, per_budget)]
     return "\n".join(parts)
 
