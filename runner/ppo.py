@@ -166,9 +166,13 @@ def _callback_class():
             self.run.curriculum_log.append(self.rows)
             self.rows = []
             if self.run.teacher_log is not None:
+                # a shared teacher is one state, logged once (worker "shared")
+                shared = bool(self.run.cfg.progression.get("shared"))
+                summaries = self.run.venv.env_method("progression_summary",
+                                                     indices=[0] if shared else None)
                 self.run.teacher_log.append(
-                    [{"step": self.num_timesteps, "worker": i, **s} for i, s in
-                     enumerate(self.run.venv.env_method("progression_summary"))])
+                    [{"step": self.num_timesteps, "worker": "shared" if shared else i, **s}
+                     for i, s in enumerate(summaries)])
             if self.run.plugin:
                 self.run.plugin.after_rollout(self.model, self.run.venv)
             self.run.after_rollout(self.model)

@@ -141,8 +141,8 @@ def test_a_shared_teacher_learns_from_every_worker(compose_cfg, tmp_path):
     assert len({id(h.teacher) for h in handles}) == 1
     run(cfg, tmp_path / "r", quiet=True)
     log = pd.read_csv(tmp_path / "r/teacher.csv")
-    # one teacher: every worker reports the same state, which counts all their episodes
-    assert (log.groupby("step").episodes.nunique() == 1).all()
+    # one teacher, logged once a rollout: its state counts every worker's episodes
+    assert set(log.worker) == {"shared"} and log.step.is_unique
     episodes = len(pd.read_csv(tmp_path / "r/curriculum.csv"))
     assert log.episodes.iloc[-1] == episodes
     with pytest.raises(ConfigError) as e:
