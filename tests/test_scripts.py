@@ -47,6 +47,27 @@ def test_target_episodes_tells_never_reached_from_reached_and_failed(tmp_path, c
     assert "never" in capsys.readouterr().out
 
 
+def test_run_traces_splits_training_by_the_budget_and_finds_the_peak(tmp_path, capsys):
+    sys.path.insert(0, "scripts")
+    try:
+        from run_traces import main
+    finally:
+        sys.path.pop(0)
+    run = tmp_path / "friction/seed=0"
+    run.mkdir(parents=True)
+    (run / "meta.json").write_text('{"total_steps": 100}')
+    (run / "eval.csv").write_text("step,metric\n0,0.1\n50,0.7\n100,0.4\n")
+    (run / "curriculum.csv").write_text("step,worker,complexity,performance\n"
+                                        "10,0,0.2,0.0\n40,1,0.4,1.0\n60,0,1.0,1.0\n100,1,1.0,0.0\n")
+    row = main([str(run), "--parts", "2"]).iloc[0]
+    assert (row.peak, row.peak_step, row.end) == (0.7, 50, 0.4)
+    # the last episode ends at the budget itself and counts in the last half
+    assert row.c_1 == pytest.approx(0.3) and row.c_2 == 1.0
+    assert row.perf_1 == 0.5 and row.perf_2 == 0.5
+    assert row.target_episodes == 2 and row.first_target_step == 60
+    assert "friction/seed=0" in capsys.readouterr().out
+
+
 @pytest.mark.parametrize("domain", DOMAINS)
 def test_configured_initial_performance_matches_a_fresh_no_action_measurement(domain):
     """Within 10% of (target - initial); one episode where no-action episodes are exact,

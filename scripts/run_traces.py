@@ -1,0 +1,69 @@
+"""The trace figures the notes quote, one row per run: the evaluation curve's peak (and
+its step) and last value; the training episodes' mean complexity and mean performance in
+each quarter of the budget; and, from ``scripts/target_episodes.py``, the first step at
+the target and the episodes played there. It reads ``eval.csv``, ``curriculum.csv`` and
+``meta.json`` only, so it works on the thinned archive as on ``outputs/``.
+
+    python scripts/run_traces.py results/runs/ant_maze/friction_sampling/seed=*
+    python scripts/run_traces.py outputs/predator_prey/*/seed=* --parts 5
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+from target_episodes import target_episodes  # this folder, on the path when run as a script
+
+from analysis.collect import run_file
+
+
+def run_traces(run: Path, parts: int = 4) -> dict:
+    """One run's row. The budget is the run's ``total_steps`` (``meta.json``), cut into
+    ``parts`` equal spans by the env step an episode ended at."""
+    ev = pd.read_csv(run / "eval.csv")
+    peak = ev.loc[ev.metric.idxmax()]
+    row = {"run": str(run), "peak": float(peak.metric), "peak_step": int(peak.step),
+           "end": float(ev.metric.iloc[-1])}
+    cur_file = run_file(run, "curriculum.csv")
+    if cur_file is None:
+        return row
+    total = json.loads((run / "meta.json").read_text())["total_steps"]
+    cur = pd.read_csv(cur_file)
+    span = np.minimum((cur.step * parts // total).astype(int), parts - 1)
+    by_part = cur.groupby(span)
+    for name, col in (("c", "complexity"), ("perf", "performance")):
+        means = by_part[col].mean().reindex(range(parts))
+        row.update({f"{name}_{i + 1}": float(v) for i, v in means.items()})
+    target = target_episodes(run)
+    row.update({k: target[k] for k in ("episodes", "target_episodes", "first_target_step",
+                                       "target_performance")})
+    return row
+
+
+def main(argv=None) -> pd.DataFrame:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("runs", nargs="+", type=Path,
+                    help="run folders (with eval.csv and meta.json), under outputs/ or archived")
+    ap.add_argument("--parts", type=int, default=4,
+                    help="equal spans of the budget for the training means (default: quarters)")
+    args = ap.parse_args(argv)
+    if args.parts < 1:
+        ap.error("--parts must be at least 1")
+    runs = [r for r in args.runs if (r / "eval.csv").is_file() and (r / "meta.json").is_file()]
+    if not runs:
+        raise SystemExit("no run folder with eval.csv and meta.json among those given")
+    df = pd.DataFrame([run_traces(r, args.parts) for r in runs])
+    if "first_target_step" in df:
+        df = df.astype({"first_target_step": "Int64"})
+    shown = df.astype(object).where(df.notna(), "—")
+    shown.index = [f"{r.parent.name}/{r.name}" for r in runs]
+    print(shown.drop(columns="run").T.to_string(float_format=lambda v: f"{v:.3f}"))
+    return df
+
+
+if __name__ == "__main__":
+    main()
