@@ -57,25 +57,52 @@ def run_in_folder(cfg: DictConfig, out: Path, train: Train, quiet: bool = False)
     meta.setdefault("start_time", now())
     if meta.get("attempts"):
         meta["resumed_at"] = [*meta.get("resumed_at", []), now()]
+    # A folder first run here times every attempt (record_wall); one that an earlier
+    # version of this module ran, and which was interrupted, timed only its last.
+    meta["wall_whole"] = meta.get("wall_whole", not meta.get("attempts"))
     meta["attempts"] = meta.get("attempts", 0) + 1
+    meta["wall_before_attempt"] = meta.get("wall_seconds", 0.0)
+    meta["attempt_started_unix"] = time.time()
     write_json(meta_path, meta)
-    t0 = time.perf_counter()
     try:
         final = train(cfg, out)
     except KeyboardInterrupt:
-        meta.update(status="interrupted", end_time=now())
-        write_json(meta_path, meta)
+        _end_attempt(meta_path, status="interrupted")
         raise
     except BaseException as e:
-        meta.update(status="failed", end_time=now(), error=f"{type(e).__name__}: {e}")
-        write_json(meta_path, meta)
+        _end_attempt(meta_path, status="failed", error=f"{type(e).__name__}: {e}")
         raise
-    meta.update(status="finished", end_time=now(), final_metric=final,
-                wall_seconds=round(meta.get("wall_seconds", 0) + time.perf_counter() - t0, 1))
-    write_json(meta_path, meta)
+    _end_attempt(meta_path, status="finished", final_metric=final, timed=True)
     if not quiet:
         print(f"{out}: final {cfg.domain.eval.metric} on the target task = {final:.4g}")
     return final
+
+
+def _wall(meta: dict) -> float:
+    return round(meta["wall_before_attempt"] + time.time() - meta["attempt_started_unix"], 1)
+
+
+def _end_attempt(meta_path: Path, timed: bool = False, **fields) -> None:
+    """The attempt's end in ``meta.json``, over what :func:`record_wall` wrote during it;
+    ``timed``: the attempt ran to the end, so all of its time counts."""
+    meta = read_json(meta_path)
+    meta.update(fields, end_time=now())
+    if timed:
+        meta["wall_seconds"] = _wall(meta)
+    write_json(meta_path, meta)
+
+
+def record_wall(out: Path) -> None:
+    """Bring the run's ``wall_seconds`` up to now: its earlier attempts, each up to the
+    last point it made durable, and this one so far. Called where progress becomes
+    durable (a checkpoint, a scored HTS-CR curriculum), so a resumed run's wall time is
+    what training it once through cost, not its last attempt's. A folder that
+    :func:`run_in_folder` is not timing is left alone."""
+    meta_path = Path(out) / "meta.json"
+    meta = read_json(meta_path) if meta_path.exists() else {}
+    if meta.get("status") == "running" and "attempt_started_unix" in meta:
+        meta["wall_seconds"] = _wall(meta)
+        write_json(meta_path, meta)
 
 
 def check_same_config(cfg: DictConfig, out: Path) -> None:

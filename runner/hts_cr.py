@@ -32,7 +32,7 @@ from omegaconf import DictConfig, OmegaConf
 
 from baselines.hts_cr import BudgetSpent, search
 from runner.config import eval_interval, rollout_steps, validate
-from runner.folder import run_in_folder
+from runner.folder import record_wall, run_in_folder
 from runner.io import CsvLog
 from runner.ppo import train_ppo
 
@@ -178,6 +178,7 @@ def run_hts_cr(cfg: DictConfig, out: Path) -> float:
                      "score": score[0], "tiebreak": score[1], "env_steps": ledger.spent,
                      "best_so_far": state["best"][0],
                      "best_curriculum": _name(state["best_c"])}])
+        record_wall(out)
         print(f"HTS-CR {log.rows:>2}: {_name(curriculum):<22} score {score[0]:.4g} "
               f"(train {score[1]:.4g}; best {_name(state['best_c'])}, "
               f"{ledger.spent:,}/{split.search_budget:,} search steps)")

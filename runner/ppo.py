@@ -24,6 +24,7 @@ from curriculum.mapping import Mapping
 from curriculum.wrapper import CurriculumWrapper
 from runner.config import (eval_interval, noise_for, ppo_settings, progression_class, seeds,
                            worker_progressions)
+from runner.folder import record_wall
 from runner.io import CsvLog, write_atomic
 
 # 2: every worker pickled mid-episode with PPO's last observations, taken after the
@@ -243,6 +244,7 @@ class Run:
         final = ckpt / name
         shutil.rmtree(final, ignore_errors=True)
         tmp.rename(final)
+        record_wall(self.out)  # the time to here counts, should the run be killed now
         write_atomic(ckpt / "latest", name + "\n")
         for old in ckpt.glob("step_*"):
             if old.name != name:

@@ -14,7 +14,10 @@ out as the sweep skips it. Per domain and method it prints the runs done, starte
 folder that has not finished: its last checkpoint's step, or the scores an HTS-CR search
 has finished) and to do, with the core-hours left at the mean wall time of the cell's
 finished runs, or (``~``) at its domain's mean wall time per budget T where none has
-finished (``?`` where the domain has no finished run)."""
+finished (``?`` where the domain has no finished run). A run's wall time is every
+attempt's up to its last checkpoint (``runner.folder.record_wall``); a run resumed under
+earlier code, which timed its last attempt only, is shown apart and left out of the
+estimates."""
 
 from __future__ import annotations
 
@@ -42,7 +45,8 @@ class Cell:
     done: list[str] = field(default_factory=list)
     started: list[str] = field(default_factory=list)   # "seed (how far)"
     todo: list[str] = field(default_factory=list)
-    wall: list[float] = field(default_factory=list)
+    wall: list[float] = field(default_factory=list)      # finished runs timed whole
+    partial: list[float] = field(default_factory=list)   # resumed, only the last attempt timed
     commits: set[str] = field(default_factory=set)
     left: float = 0.0          # the fraction of a run still to train, summed over seeds
     scale: float = 1.0         # a run's env steps in budgets T (HTS-CR: its 10 T)
@@ -145,7 +149,8 @@ def _add(cell: Cell, seed: str, kind: str, meta: dict | None, folder: Path | Non
     if kind == "done":
         cell.done.append(seed)
         if "wall_seconds" in meta:
-            cell.wall.append(float(meta["wall_seconds"]))
+            whole = meta.get("wall_whole", meta.get("attempts", 1) == 1)
+            (cell.wall if whole else cell.partial).append(float(meta["wall_seconds"]))
         cell.commits.add(str(meta.get("git_commit"))[:7] + ("+dirty" if meta.get("git_dirty") else ""))
     elif kind == "started":
         how, left = progress(folder, meta, cell.scale)
@@ -216,6 +221,10 @@ def summary(cells: dict[tuple[str, str], Cell], per_budget: dict[str, float] | N
     return text + "."
 
 
+def _range(walls: list[float]) -> str:
+    return f"{min(walls):.0f}-{max(walls):.0f} s" if walls else "—"
+
+
 def table(cells: dict[tuple[str, str], Cell], per_budget: dict[str, float] | None = None) -> str:
     """The cells as a markdown table; with ``per_budget`` (a plan's), the core-hours
     each has left."""
@@ -223,9 +232,11 @@ def table(cells: dict[tuple[str, str], Cell], per_budget: dict[str, float] | Non
             + (" core-hours left |" if per_budget is not None else ""))
     lines = [head, "|" + "---|" * head.count(" |")]
     for (domain, method), c in sorted(cells.items()):
-        wall = (f"{min(c.wall):.0f}-{max(c.wall):.0f} s" if c.wall else "—")
+        walls = [_range(c.wall)] if c.wall or not c.partial else []
+        if c.partial:
+            walls.append(f"resumed, last attempt {_range(c.partial)}")
         row = (f"| {domain} | {method} | {len(c.done)} ({','.join(c.done) or '—'}) | "
-               f"{', '.join(c.started) or '—'} | {','.join(c.todo) or '—'} | {wall} | "
+               f"{', '.join(c.started) or '—'} | {','.join(c.todo) or '—'} | {'; '.join(walls)} | "
                f"{', '.join(sorted(c.commits)) or '—'} |")
         if per_budget is not None:
             hours, mark = _hours_left(c, domain, per_budget)

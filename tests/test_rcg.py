@@ -1,3 +1,4 @@
+import json
 import re
 import sys
 
@@ -232,7 +233,11 @@ def test_killed_hts_cr_search_continues_from_the_last_scored_curriculum(compose_
     cfg = compose_cfg(*SMALL_HTS_CR)
     full = run(cfg, tmp_path / "full")
     interrupt_third_score(cfg, tmp_path / "killed", monkeypatch)
+    killed = json.loads((tmp_path / "killed/meta.json").read_text())
+    assert killed["status"] == "interrupted" and killed["wall_seconds"] > 0  # two scores' time
     assert run(cfg, tmp_path / "killed") == full
+    resumed = json.loads((tmp_path / "killed/meta.json").read_text())
+    assert resumed["wall_whole"] and resumed["wall_seconds"] > killed["wall_seconds"]
     a = pd.read_csv(tmp_path / "full/hts_cr_search.csv")
     b = pd.read_csv(tmp_path / "killed/hts_cr_search.csv")
     pd.testing.assert_frame_equal(a, b)  # same curricula, scores and steps, no duplicates

@@ -40,9 +40,13 @@ def test_a_killed_run_continues_exactly(tmp_path, domain):
     proc.wait(timeout=60)
     meta = json.loads((killed / "meta.json").read_text())
     assert meta["status"] == "running"  # killed mid-run: nothing wrote its end
+    # ... but the checkpoint timed the attempt up to it, and the resumed run adds its own
+    assert meta["wall_seconds"] > 0 and meta["wall_whole"]
     r = subprocess.run(_cmd(killed, domain), cwd=REPO, capture_output=True, text=True,
                        timeout=600)
     assert r.returncode == 0, r.stderr[-2000:]
-    assert json.loads((killed / "meta.json").read_text())["attempts"] == 2
+    resumed = json.loads((killed / "meta.json").read_text())
+    assert resumed["attempts"] == 2 and resumed["wall_whole"]
+    assert resumed["wall_seconds"] > meta["wall_seconds"]
     for name in ("curriculum.csv", "eval.csv"):
         assert (killed / name).read_bytes() == (full / name).read_bytes(), name

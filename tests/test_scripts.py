@@ -143,26 +143,32 @@ def test_sweep_status_expands_a_plan_and_costs_what_is_left(tmp_path):
     (started / "ckpt").mkdir()
     (started / "ckpt/latest").write_text("step_000000250000\n")
     meta(archive, "gridworld/rcg/seed=1", status="finished", wall_seconds=200, git_commit="1234567")
+    # resumed before attempts were timed: its 20 s are its last attempt's, shown, not costed
+    meta(archive, "gridworld/rcg/seed=2", status="finished", wall_seconds=20, attempts=2,
+         git_commit="1234567")
     search = meta(archive, "gridworld/hts_cr/seed=1", status="running", total_steps=1_000_000)
     (search / "hts_cr_search.csv").write_text("evaluation,env_steps\n0,1000000\n1,2500000\n")
     # the command line's seeds win over the experiment's range(0,5); RCG is n/a on HFO
     plan = tmp_path / "plan.txt"
     plan.write_text("# a comment\n+experiment=table_sota domain=gridworld,hfo "
-                    "algorithm=friction,rcg,hts_cr seed=0,1  # two seeds\n")
+                    "algorithm=friction,rcg,hts_cr seed=0,1,2  # three seeds\n")
     cells = status([plan], (outputs, archive))
     assert sorted(cells) == [("gridworld", "friction_sampling"), ("gridworld", "hts_cr"),
                              ("gridworld", "rcg"), ("hfo", "friction_sampling"),
                              ("hfo", "hts_cr")]
     fs, rcg, hts = (cells["gridworld", m] for m in ("friction_sampling", "rcg", "hts_cr"))
-    assert (fs.done, fs.started, fs.todo) == (["0"], ["1 (0.25M of 1.00M)"], [])
-    assert (rcg.done, rcg.todo, hts.todo, hts.scale) == (["1"], ["0"], ["0"], 10.0)
+    assert (fs.done, fs.started, fs.todo) == (["0"], ["1 (0.25M of 1.00M)"], ["2"])
+    assert (rcg.done, rcg.todo, hts.todo, hts.scale) == (["1", "2"], ["0"], ["0", "2"], 10.0)
+    assert (rcg.wall, rcg.partial) == ([200.0], [20.0])
     assert hts.started == ["1 (2 scores, 2.5M steps)"]  # a quarter of its 10 T
     per_budget = _per_budget(cells)
     assert per_budget == {"gridworld": 150.0}
-    assert _hours_left(fs, "gridworld", per_budget) == (0.75 * 100 / 3600, "")
+    assert _hours_left(fs, "gridworld", per_budget) == (1.75 * 100 / 3600, "")
     assert _hours_left(rcg, "gridworld", per_budget) == (200 / 3600, "")
-    assert _hours_left(hts, "gridworld", per_budget) == (1.75 * 10 * 150 / 3600, "~")
+    assert _hours_left(hts, "gridworld", per_budget) == (2.75 * 10 * 150 / 3600, "~")
     assert _hours_left(cells["hfo", "hts_cr"], "hfo", per_budget) == (None, "")
     text = report([plan], (outputs, archive))
-    assert "| gridworld | hts_cr | 0 (—) | 1 (2 scores, 2.5M steps) | 0 | — | — | ~0.7 |" in text
-    assert "2 of 10 runs done" in text and "2 cells with no estimate" in text
+    assert "| gridworld | hts_cr | 0 (—) | 1 (2 scores, 2.5M steps) | 0,2 | — | — | ~1.1 |" in text
+    assert ("| gridworld | rcg | 2 (1,2) | — | 0 | 200-200 s; resumed, last attempt 20-20 s "
+            "| 1234567 | 0.1 |") in text
+    assert "3 of 15 runs done" in text and "2 cells with no estimate" in text
