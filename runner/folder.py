@@ -78,6 +78,12 @@ def run_in_folder(cfg: DictConfig, out: Path, train: Train, quiet: bool = False)
     return final
 
 
+def wall_whole(meta: dict) -> bool:
+    """Whether a finished run's ``wall_seconds`` covers all of its attempts: always since
+    attempts are timed (``wall_whole``); before, only for a run finished in one."""
+    return meta.get("wall_whole", meta.get("attempts", 1) == 1)
+
+
 def _wall(meta: dict) -> float:
     return round(meta["wall_before_attempt"] + time.time() - meta["attempt_started_unix"], 1)
 

@@ -11,14 +11,14 @@ the target and the episodes played there. It reads ``eval.csv``, ``curriculum.cs
 from __future__ import annotations
 
 import argparse
-import json
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
-from target_episodes import target_episodes  # this folder, on the path when run as a script
+from target_episodes import target_columns  # this folder, on the path when run as a script
 
 from analysis.collect import run_file
+from runner.io import read_json
 
 
 def run_traces(run: Path, parts: int = 4) -> dict:
@@ -31,14 +31,14 @@ def run_traces(run: Path, parts: int = 4) -> dict:
     cur_file = run_file(run, "curriculum.csv")
     if cur_file is None:
         return row
-    total = json.loads((run / "meta.json").read_text())["total_steps"]
+    total = read_json(run / "meta.json")["total_steps"]
     cur = pd.read_csv(cur_file)
     span = np.minimum((cur.step * parts // total).astype(int), parts - 1)
     by_part = cur.groupby(span)
     for name, col in (("c", "complexity"), ("perf", "performance")):
         means = by_part[col].mean().reindex(range(parts))
         row.update({f"{name}_{i + 1}": float(v) for i, v in means.items()})
-    target = target_episodes(run)
+    target = target_columns(cur)
     row.update({k: target[k] for k in ("episodes", "target_episodes", "first_target_step",
                                        "target_performance")})
     return row

@@ -33,7 +33,7 @@ from omegaconf import OmegaConf
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 
-from runner.folder import run_folders  # noqa: E402
+from runner.folder import run_folders, wall_whole  # noqa: E402
 from runner.io import now, read_json  # noqa: E402
 
 ROOTS = (REPO / "outputs", REPO / "results" / "runs")
@@ -149,8 +149,7 @@ def _add(cell: Cell, seed: str, kind: str, meta: dict | None, folder: Path | Non
     if kind == "done":
         cell.done.append(seed)
         if "wall_seconds" in meta:
-            whole = meta.get("wall_whole", meta.get("attempts", 1) == 1)
-            (cell.wall if whole else cell.partial).append(float(meta["wall_seconds"]))
+            (cell.wall if wall_whole(meta) else cell.partial).append(float(meta["wall_seconds"]))
         cell.commits.add(str(meta.get("git_commit"))[:7] + ("+dirty" if meta.get("git_dirty") else ""))
     elif kind == "started":
         how, left = progress(folder, meta, cell.scale)

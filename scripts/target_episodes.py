@@ -19,9 +19,13 @@ import pandas as pd
 
 def target_episodes(run: Path, at: float = 0.999) -> dict:
     from analysis.collect import run_file
-    cur = pd.read_csv(run_file(run, "curriculum.csv"))
+    return {"run": str(run), **target_columns(pd.read_csv(run_file(run, "curriculum.csv")), at)}
+
+
+def target_columns(cur: pd.DataFrame, at: float = 0.999) -> dict:
+    """:func:`target_episodes`'s figures from a ``curriculum.csv`` already read."""
     t = cur[cur.complexity >= at]
-    return {"run": str(run), "episodes": len(cur), "max_complexity": float(cur.complexity.max()),
+    return {"episodes": len(cur), "max_complexity": float(cur.complexity.max()),
             "target_episodes": len(t),
             "first_target_step": int(t.step.min()) if len(t) else None,
             "target_performance": float(t.performance.mean()) if len(t) else None}
