@@ -263,6 +263,16 @@ def load(source) -> tuple[pd.DataFrame, list[Skipped]]:
     return df, skipped
 
 
+# the significant digits the archive keeps of a per-episode log (``make archive``)
+ARCHIVE_DIGITS = "%.4g"
+
+
+def at_archive_precision(values: pd.Series) -> pd.Series:
+    """``values`` as the archive stores them, so that a threshold on a logged value
+    (the target's complexity) counts the same in ``outputs/`` and in its archived copy."""
+    return pd.to_numeric(values.map(ARCHIVE_DIGITS.__mod__))
+
+
 # where the runs are when no source is named: the run folders and the archive
 DEFAULT_SOURCES = (Path("outputs"), Path("results/runs"))
 

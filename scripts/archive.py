@@ -27,6 +27,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
+from analysis.collect import ARCHIVE_DIGITS as DIGITS  # noqa: E402
 from runner.folder import run_folders  # noqa: E402
 
 KEEP = ("config.yaml", "meta.json", "eval.csv", "rcg.csv", "hts_cr_search.csv")
@@ -34,7 +35,6 @@ SUB_KEEP = ("config.yaml", "meta.json", "eval.csv")
 # per-episode logs of a finished run -> the columns kept (None: all), gzipped
 THIN = {"curriculum.csv": ["step", "worker", "complexity", "performance"],
         "teacher.csv": None}
-DIGITS = "%.4g"
 
 
 def _status(run: Path) -> str | None:

@@ -23,8 +23,11 @@ def target_episodes(run: Path, at: float = 0.999) -> dict:
 
 
 def target_columns(cur: pd.DataFrame, at: float = 0.999) -> dict:
-    """:func:`target_episodes`'s figures from a ``curriculum.csv`` already read."""
-    t = cur[cur.complexity >= at]
+    """:func:`target_episodes`'s figures from a ``curriculum.csv`` already read. The
+    complexity is compared at the archive's precision, so a run and its archived copy
+    count the same episodes (a continuous teacher's draw at 0.99895 is 0.999 there)."""
+    from analysis.collect import at_archive_precision
+    t = cur[at_archive_precision(cur.complexity) >= at]
     return {"episodes": len(cur), "max_complexity": float(cur.complexity.max()),
             "target_episodes": len(t),
             "first_target_step": int(t.step.min()) if len(t) else None,

@@ -77,6 +77,20 @@ def test_scripts_read_an_archived_run_when_outputs_lacks_it(tmp_path, monkeypatc
     assert png.exists() and not list((tmp_path / "results/runs").rglob("*.png"))
 
 
+def test_a_run_and_its_archived_copy_count_the_same_target_episodes(tmp_path):
+    from scripts.target_episodes import target_episodes
+    run = fake_run(tmp_path / "outputs", "ant_maze", "alp_gmm", 0, [0.0, 0.5])
+    # draws just under the cut-off: 0.99895 is 0.999 at the archive's 4 digits, 0.99894 not
+    pd.DataFrame({"step": [10, 20, 30, 40], "worker": 0, "performance": [1.0, 0.0, 1.0, 0.0],
+                  "complexity": [0.99895, 0.99894, 1.0, 0.5]}).to_csv(
+        run / "curriculum.csv", index=False)
+    archive(tmp_path / "outputs", tmp_path / "runs")
+    kept = tmp_path / "runs/ant_maze/alp_gmm/seed=0"
+    here, there = target_episodes(run), target_episodes(kept)
+    assert here["target_episodes"] == there["target_episodes"] == 2
+    assert here["first_target_step"] == there["first_target_step"] == 10
+
+
 def test_two_archives_from_different_machines_make_one_table(tmp_path):
     synthetic(tmp_path / "all")
     machines = {"m1": ("point_maze",), "m2": ("predator_prey",)}
