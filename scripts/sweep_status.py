@@ -122,7 +122,7 @@ def progress(folder: Path, meta: dict, scale: float = 1.0) -> tuple[str, float]:
         scores = pd.read_csv(search)
         spent = float(scores.env_steps.iloc[-1]) if len(scores) else 0.0
         left = max(0.0, 1.0 - spent / (scale * total)) if total > 0 else 1.0
-        return f"{len(scores)} scores, {spent / 1e6:.1f}M steps", left
+        return f"{len(scores)} score{'' if len(scores) == 1 else 's'}, {spent / 1e6:.1f}M steps", left
     latest = folder / "ckpt" / "latest"
     if latest.exists() and total > 0:
         step = int(latest.read_text().strip().split("_")[-1])
