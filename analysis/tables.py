@@ -125,6 +125,14 @@ def resolve(df: pd.DataFrame, spec: dict) -> dict:
             "labels": {d: domain_label(df, d) for d in domains}}
 
 
+def comparison_runs(df: pd.DataFrame) -> pd.DataFrame:
+    """The runs of the comparison table's methods (the paper's, the teachers, and any
+    method no table lists): what is aggregated across domains. The ablations' variants
+    of friction (its formulations, one worker, noise) are not methods of the comparison."""
+    methods = {m for m, _ in resolve(df, TABLES["sota"])["rows"]}
+    return df[df.method.isin(methods)]
+
+
 def units_text(df: pd.DataFrame, domains) -> str:
     """``GW Maze, Point Maze in percent; Pred. Prey in steps``: each unit's domains."""
     by_unit: dict = {}
@@ -402,7 +410,8 @@ def main(argv=None) -> list[Path]:
     written = write_tables(df, skipped, args.out, command)
     from analysis.aggregate import aggregate_table
     agg = args.out / "tables" / "aggregate.md"
-    agg.write_text(aggregate_table(df, command, lambda m, d: not not_applicable(m, d)))
+    agg.write_text(aggregate_table(comparison_runs(df), command,
+                                   lambda m, d: not not_applicable(m, d)))
     claims = args.out / "tables" / "claims.md"
     claims.write_text(claims_markdown(*claim_cells(df), command))
     written += [agg, claims]

@@ -70,3 +70,13 @@ def test_the_table_aggregates_complete_methods_and_names_the_rest():
     assert "## Every method, on the domains all of them have runs on: gridworld" in text
     part = text.split("## Every method")[1]
     assert "| hts_cr | 1 |" in part and "| uniform | 2 |" in part
+
+
+def test_the_ablations_variants_are_not_aggregated():
+    from analysis.tables import comparison_runs
+    df = _frame()
+    speed = df[df.method == "friction_sampling"].assign(
+        method="friction_speed", run=lambda d: d.run + "speed", label="Speed")
+    kept = comparison_runs(pd.concat([df, speed]))
+    assert set(kept.method) == {"friction_sampling", "uniform", "hts_cr"}
+    assert "Speed" not in aggregate_table(kept, "make tables")
