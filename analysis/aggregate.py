@@ -24,6 +24,7 @@ import pandas as pd
 from scipy import stats
 
 from analysis.collect import repo_config
+from analysis.tables import comparison_runs
 
 REFERENCE = "friction_sampling"
 
@@ -82,10 +83,10 @@ def domain_range(domain: str, unit: str):
 
 
 def run_scores(df: pd.DataFrame) -> tuple[pd.DataFrame, list[str]]:
-    """One row per run: domain, method, score in [0, 1]; and the domains left out for
-    want of a normalisation."""
+    """One row per run of the comparison table's methods: domain, method, score in
+    [0, 1]; and the domains left out for want of a normalisation."""
     rows, left_out = [], set()
-    for (domain, method, run), g in df.groupby(["domain", "method", "run"]):
+    for (domain, method, run), g in comparison_runs(df).groupby(["domain", "method", "run"]):
         unit = g.unit.iloc[0] if "unit" in g and pd.notna(g.unit.iloc[0]) else ""
         rng = domain_range(domain, unit)
         if rng is None:

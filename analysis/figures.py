@@ -20,8 +20,7 @@ import numpy as np  # noqa: E402
 from analysis.collect import (CONF, add_runs_argument, default_sources,  # noqa: E402
                               load_for_cli, repo_config)
 from analysis.stats import curves, final_performance, mean_ci  # noqa: E402
-from analysis.tables import (TABLES, comparison_runs, domain_info, resolve,  # noqa: E402
-                             scale_of)
+from analysis.tables import TABLES, domain_info, resolve, scale_of  # noqa: E402
 from curriculum.noise import make_noise  # noqa: E402
 from curriculum.progression import Exponential, Friction, Linear  # noqa: E402
 
@@ -80,7 +79,7 @@ def performance_profiles(df, out: Path) -> list[Path]:
     from analysis.aggregate import profiles
     taus = np.linspace(0, 1, 101)
     fig, ax = plt.subplots(figsize=(5, 3.6), constrained_layout=True)
-    for label, share in profiles(comparison_runs(df), taus).items():
+    for label, share in profiles(df, taus).items():
         ax.plot(taus, share, label=label)
     ax.set(xlabel="normalised score tau", ylabel="share of runs with score > tau",
            title="Performance profiles", xlim=(0, 1), ylim=(0, 1.02))

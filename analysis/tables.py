@@ -410,8 +410,7 @@ def main(argv=None) -> list[Path]:
     written = write_tables(df, skipped, args.out, command)
     from analysis.aggregate import aggregate_table
     agg = args.out / "tables" / "aggregate.md"
-    agg.write_text(aggregate_table(comparison_runs(df), command,
-                                   lambda m, d: not not_applicable(m, d)))
+    agg.write_text(aggregate_table(df, command, lambda m, d: not not_applicable(m, d)))
     claims = args.out / "tables" / "claims.md"
     claims.write_text(claims_markdown(*claim_cells(df), command))
     written += [agg, claims]

@@ -5,7 +5,8 @@ import pandas as pd
 import pytest
 
 from analysis.aggregate import (aggregate_table, improvement_ci, iqm, iqm_ci,
-                                performance_profile, probability_of_improvement, run_scores)
+                                performance_profile, probability_of_improvement, profiles,
+                                run_scores)
 
 
 def test_iqm_is_the_mean_of_the_middle_half():
@@ -80,3 +81,7 @@ def test_the_ablations_variants_are_not_aggregated():
     kept = comparison_runs(pd.concat([df, speed]))
     assert set(kept.method) == {"friction_sampling", "uniform", "hts_cr"}
     assert "Speed" not in aggregate_table(kept, "make tables")
+    # the aggregate filters them itself, for the table and the profiles alike
+    assert "Speed" not in aggregate_table(pd.concat([df, speed]), "make tables")
+    # (speed has runs on both domains, as sampling: only the filter leaves it out)
+    assert set(profiles(pd.concat([df, speed]))) == {"friction_sampling", "uniform"}
