@@ -5,7 +5,7 @@ A run's score is its value in the tables (its best evaluation; HTS-CR's final on
 normalised to [0, 1]: rates (unit %) as they are, another unit through its domain's
 ``table.range: [low, high]`` (predator-prey: a random policy's survival on the target
 to the episode cap, 9.41 to 1000); a domain without one is left out and named.
-Aggregated over the comparison table's methods (``analysis.tables.comparison_runs``: not
+Aggregated over the comparison table's methods (``analysis.layout.comparison_runs``: not
 the ablations' variants of friction), on the domains where every one of them has runs:
 
 - the interquartile mean (IQM) of all runs' scores, with a stratified bootstrap 95% CI
@@ -24,7 +24,7 @@ import pandas as pd
 from scipy import stats
 
 from analysis.collect import repo_config
-from analysis.tables import comparison_runs
+from analysis.layout import comparison_runs
 
 REFERENCE = "friction_sampling"
 

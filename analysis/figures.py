@@ -19,8 +19,9 @@ import numpy as np  # noqa: E402
 
 from analysis.collect import (CONF, add_runs_argument, default_sources,  # noqa: E402
                               load_for_cli, repo_config)
+from analysis.layout import TABLES  # noqa: E402
 from analysis.stats import curves, final_performance, mean_ci  # noqa: E402
-from analysis.tables import TABLES, domain_info, resolve, scale_of  # noqa: E402
+from analysis.tables import domain_info, resolve, scale_of  # noqa: E402
 from curriculum.noise import make_noise  # noqa: E402
 from curriculum.progression import Exponential, Friction, Linear  # noqa: E402
 

@@ -29,48 +29,10 @@ from analysis.claims import Cells
 from analysis.claims import markdown as claims_markdown
 from analysis.collect import (add_runs_argument, default_label, default_sources,
                               domain_display, load_for_cli)
-from analysis.paper_values import DOMAINS, paper_value
+from analysis.layout import TABLES, listed_methods
+from analysis.paper_values import paper_value
 from analysis.stats import (area_under_curve, best_performance, bold, final_performance, order,
                             pm, steps_to_threshold)
-
-# The paper's four tables: their rows (method folder names; a label of None takes the
-# method's title from its runs' config.yaml) and the paper's domains. Domain labels and
-# units come from the runs' config (``domain.table``). Methods and domains of the runs
-# that no table lists join the comparison table ("sota") after the paper's.
-TABLES = {
-    "sota": {
-        "title": "Comparison with the state of the art (paper Table 5), plus two teachers "
-                 "(ALP-GMM, SPDL), Uniform and target only",
-        "rows": [("friction_sampling", None), ("exponential", None),
-                 ("hts_cr", "HTS-CR (final)"), ("rcg", None), ("alp_gmm", None), ("spdl", None),
-                 ("uniform", None), ("target", None)],
-        "domains": DOMAINS, "groups": None, "open": True},
-    "formulations": {
-        "title": "Friction formulations (paper Table 2)",
-        "rows": [("friction_speed", "Speed"), ("friction_sampling", "Sampling"),
-                 ("friction_monotonic", "Monotonic")],
-        "domains": DOMAINS, "groups": None},
-    "multiprocessing": {
-        "title": "Multiprocessing (paper Table 3): bold within each method's pair",
-        "rows": [("friction_sampling", "Friction multi"), ("friction_sampling_w1", "Friction single"),
-                 ("exponential", "Exponential multi"), ("exponential_w1", "Exponential single")],
-        "domains": [d for d in DOMAINS if d != "hfo"],
-        "groups": [("friction_sampling", "friction_sampling_w1"), ("exponential", "exponential_w1")],
-        "caption": "Single: `workers=1`, trained for the same total env steps T as the "
-                   "domain's workers together (4 in the grid world, 8 elsewhere). PPO keeps "
-                   "its rollout length per worker and its batch size, so it takes the same "
-                   "gradient steps per sample, on rollouts as many times shorter, in as many "
-                   "times more update phases (8 times with one worker instead of eight). A "
-                   "single friction worker uses the minimum interval "
-                   "(`domain.friction.min_interval`), a single exponential worker s = 1."},
-    "noise": {
-        "title": "Noise on the mapping (paper Table 4)",
-        "rows": [("friction_sampling", "Standard"), ("friction_sampling_noise-local", "Short (local) noise"),
-                 ("friction_sampling_noise-global", "Long (global) noise"),
-                 ("friction_sampling_noise-random", "Random noise")],
-        "domains": DOMAINS, "groups": None},
-}
-
 
 def domain_info(df: pd.DataFrame, domain: str) -> dict:
     """Label, unit, order and metric name of ``domain``: from its runs' config.yaml,
@@ -110,7 +72,7 @@ def not_applicable(method: str, domain: str) -> bool:
 def resolve(df: pd.DataFrame, spec: dict) -> dict:
     """``spec`` with its labels filled from the runs and, for an open table, the runs'
     other methods and domains added (ordered by ``domain.table.order``)."""
-    listed = {m for t in TABLES.values() for m, _ in t["rows"]}
+    listed = listed_methods()
     rows = list(spec["rows"])
     domains = list(spec["domains"])
     if spec.get("open"):
@@ -123,14 +85,6 @@ def resolve(df: pd.DataFrame, spec: dict) -> dict:
     rows = [(m, label or labels.get(m) or default_label(m)) for m, label in rows]
     return {**spec, "rows": rows, "domains": domains,
             "labels": {d: domain_label(df, d) for d in domains}}
-
-
-def comparison_runs(df: pd.DataFrame) -> pd.DataFrame:
-    """The runs of the comparison table's methods (the paper's, the teachers, and any
-    method no table lists): what is aggregated across domains. The ablations' variants
-    of friction (its formulations, one worker, noise) are not methods of the comparison."""
-    methods = {m for m, _ in resolve(df, TABLES["sota"])["rows"]}
-    return df[df.method.isin(methods)]
 
 
 def units_text(df: pd.DataFrame, domains) -> str:

@@ -74,7 +74,7 @@ def test_the_table_aggregates_complete_methods_and_names_the_rest():
 
 
 def test_the_ablations_variants_are_not_aggregated():
-    from analysis.tables import comparison_runs
+    from analysis.layout import comparison_runs
     df = _frame()
     speed = df[df.method == "friction_sampling"].assign(
         method="friction_speed", run=lambda d: d.run + "speed", label="Speed")
