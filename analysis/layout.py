@@ -48,9 +48,11 @@ TABLES = {
 }
 
 
-def listed_methods() -> set:
-    """Every method some table lists as a row."""
-    return {m for t in TABLES.values() for m, _ in t["rows"]}
+def unlisted(methods) -> list:
+    """The methods (of some runs) that no table lists as a row: they join the open
+    comparison table after its own rows."""
+    listed = {m for t in TABLES.values() for m, _ in t["rows"]}
+    return sorted(set(methods) - listed)
 
 
 def comparison_runs(df: pd.DataFrame) -> pd.DataFrame:
@@ -59,4 +61,4 @@ def comparison_runs(df: pd.DataFrame) -> pd.DataFrame:
     across domains. The ablations' variants of friction (its formulations, one worker,
     noise) are not methods of the comparison."""
     comparison = {m for m, _ in TABLES["sota"]["rows"]}
-    return df[df.method.isin(comparison) | ~df.method.isin(listed_methods())]
+    return df[df.method.isin(comparison) | df.method.isin(unlisted(df.method))]

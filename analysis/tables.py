@@ -29,7 +29,7 @@ from analysis.claims import Cells
 from analysis.claims import markdown as claims_markdown
 from analysis.collect import (add_runs_argument, default_label, default_sources,
                               domain_display, load_for_cli)
-from analysis.layout import TABLES, listed_methods
+from analysis.layout import TABLES, unlisted
 from analysis.paper_values import paper_value
 from analysis.stats import (area_under_curve, best_performance, bold, final_performance, order,
                             pm, steps_to_threshold)
@@ -72,11 +72,10 @@ def not_applicable(method: str, domain: str) -> bool:
 def resolve(df: pd.DataFrame, spec: dict) -> dict:
     """``spec`` with its labels filled from the runs and, for an open table, the runs'
     other methods and domains added (ordered by ``domain.table.order``)."""
-    listed = listed_methods()
     rows = list(spec["rows"])
     domains = list(spec["domains"])
     if spec.get("open"):
-        rows += [(m, None) for m in sorted(set(df.method) - listed)]
+        rows += [(m, None) for m in unlisted(df.method)]
         extra = sorted(set(df.domain) - set(domains),
                        key=lambda d: (domain_info(df, d)["order"], d))
         domains += extra
