@@ -73,7 +73,7 @@ def expand(overrides: list[str]) -> list[list[str]]:
         if o.key_or_group == "experiment":
             exp = OmegaConf.load(REPO / "conf" / "experiment" / f"{o.value()}.yaml")
             sweep = OmegaConf.select(exp, "hydra.sweeper.params") or {}
-            params.update({k: f"{k}={v}" for k, v in   # ${domain.workers} kept as written
+            params.update({k: f"{k}={v}" for k, v in   # an escaped $\{domain.workers\} kept as written
                            OmegaConf.to_container(sweep, resolve=False).items()})
     fixed = []
     for line, o in zip(overrides, parsed):  # the command line's win over the experiment's

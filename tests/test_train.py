@@ -224,6 +224,31 @@ def test_two_job_sweep(tmp_path, launcher):
         assert json.loads(meta.read_text())["status"] == "finished"
 
 
+def test_the_multiprocessing_sweep_trains_each_domain_with_its_own_workers():
+    """Hydra's sweeper reads its parameters resolved against the sweep's own config (the
+    default domain, 4 workers), so the multi-worker value must reach each job unresolved:
+    the point maze's multi-worker runs are Table 5's 8-worker runs, not new 4-worker ones."""
+    from hydra import compose, initialize_config_dir
+    from hydra.core.override_parser.overrides_parser import OverridesParser
+    from omegaconf import OmegaConf
+
+    from runner.config import register_resolvers
+    register_resolvers()
+    exp = "+experiment=table_multiprocessing"
+    with initialize_config_dir(config_dir=str(REPO / "conf"), version_base="1.3"):
+        params = OmegaConf.to_container(
+            compose("config", [exp], return_hydra_config=True).hydra.sweeper.params, resolve=True)
+        workers = list(OverridesParser.create().parse_override(
+            f"workers={params['workers']}").sweep_string_iterator())
+        counts = {}
+        for domain in params["domain"].split(","):
+            got = {compose("config", [exp, f"domain={domain}", f"workers={w}"]).workers
+                   for w in workers}
+            counts[domain] = compose("config", [f"domain={domain}"]).domain.workers
+            assert got == {1, counts[domain]}, domain
+    assert counts["point_maze"] == 8 and counts["gridworld"] == 4
+
+
 @pytest.mark.slow
 def test_friction_learns_the_grid_world_where_the_target_alone_does_not(compose_cfg, tmp_path):
     """The curriculum beats the target task alone (about 2 minutes; `make test-full`)."""

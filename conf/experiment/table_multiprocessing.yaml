@@ -7,5 +7,7 @@ hydra:
     params:
       domain: gridworld,point_maze,directional_point_maze,ant_maze,predator_prey
       progression: friction,exponential
-      workers: 1,${domain.workers}
+      # the domain's own count, resolved in each job: `$\{...\}` is Hydra's escape, as
+      # `${domain.workers}` here would resolve once, for the first domain, before the sweep
+      workers: 1,$\{domain.workers\}
       seed: range(0,5)
