@@ -232,20 +232,18 @@ def test_the_multiprocessing_sweep_trains_each_domain_with_its_own_workers():
     from hydra.core.override_parser.overrides_parser import OverridesParser
     from omegaconf import OmegaConf
 
-    from runner.config import register_resolvers
-    register_resolvers()
+    from runner.compose import CONF, compose_all
     exp = "+experiment=table_multiprocessing"
-    with initialize_config_dir(config_dir=str(REPO / "conf"), version_base="1.3"):
+    with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
         params = OmegaConf.to_container(
             compose("config", [exp], return_hydra_config=True).hydra.sweeper.params, resolve=True)
-        workers = list(OverridesParser.create().parse_override(
-            f"workers={params['workers']}").sweep_string_iterator())
-        counts = {}
-        for domain in params["domain"].split(","):
-            got = {compose("config", [exp, f"domain={domain}", f"workers={w}"]).workers
-                   for w in workers}
-            counts[domain] = compose("config", [f"domain={domain}"]).domain.workers
-            assert got == {1, counts[domain]}, domain
+    workers = list(OverridesParser.create().parse_override(
+        f"workers={params['workers']}").sweep_string_iterator())
+    counts = {}
+    for domain in params["domain"].split(","):
+        jobs = compose_all([exp, f"domain={domain}", f"workers={w}"] for w in workers)
+        counts[domain] = jobs[0].domain.workers
+        assert {job.workers for job in jobs} == {1, counts[domain]}, domain
     assert counts["point_maze"] == 8 and counts["gridworld"] == 4
 
 
