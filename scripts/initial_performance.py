@@ -30,10 +30,11 @@ HELD = {"gridworld", "predator_prey", "hfo"}   # held by the env; the mazes: zer
 EXACT = {"gridworld", "point_maze", "directional_point_maze", "ant_maze", "hfo"}
 
 
-def measure(domain: str, agent: str = "still", episodes: int = 100, seed: int = 0,
+def measure(domain: str, agent="still", episodes: int = 100, seed: int = 0,
             c: float = 0.0):
     """``(mean, half-width, n)`` of the performance at complexity ``c`` (friction's
-    window: 0) of ``agent`` (``still`` or ``random``) over ``episodes`` episodes."""
+    window: 0) of ``agent`` (``still``, ``random``, or a policy: observation -> action)
+    over ``episodes`` episodes."""
     cfg = envs.domain_config(domain)
     kwargs = dict(cfg.env)
     if agent == "still" and domain in HELD:
@@ -43,7 +44,9 @@ def measure(domain: str, agent: str = "still", episodes: int = 100, seed: int = 
     perf = get_performance(cfg.performance)
     space = env.action_space
     space.seed(seed)
-    if agent == "random":
+    if callable(agent):
+        policy = agent
+    elif agent == "random":
         def policy(obs):
             return space.sample()
     elif domain in HELD:

@@ -1,6 +1,7 @@
 import runpy
 import sys
 
+import numpy as np
 import pytest
 
 import envs
@@ -172,3 +173,21 @@ def test_sweep_status_expands_a_plan_and_costs_what_is_left(tmp_path):
     assert ("| gridworld | rcg | 2 (1,2) | — | 0 | 200-200 s; resumed, last attempt 20-20 s "
             "| 1234567 | 0.1 |") in text
     assert "3 of 15 runs done" in text and "2 cells with no estimate" in text
+
+
+def test_policy_at_tells_a_policy_that_pushes_one_way_from_a_random_one(tmp_path):
+    import torch
+    from omegaconf import OmegaConf
+    from stable_baselines3 import PPO
+
+    from scripts.policy_at import main
+    model = PPO("MlpPolicy", envs.make("point_maze"), device="cpu", seed=0)
+    with torch.no_grad():  # the mean action is (-10, -10) whatever the observation
+        model.policy.action_net.weight.zero_()
+        model.policy.action_net.bias.fill_(-10.0)
+    model.save(tmp_path / "model.zip")
+    OmegaConf.save(OmegaConf.create({"domain": {"name": "point_maze"}}), tmp_path / "config.yaml")
+    out = main([str(tmp_path), "--c", "0", "--episodes", "10"])[0.0]
+    assert np.allclose(out["mean_action"], -10.0, atol=1e-5)
+    assert out["mean_action"].shape == (10, 2)
+    assert out["policy"][0] == 0.0 < out["random"][0]
