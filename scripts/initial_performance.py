@@ -30,17 +30,20 @@ HELD = {"gridworld", "predator_prey", "hfo"}   # held by the env; the mazes: zer
 EXACT = {"gridworld", "point_maze", "directional_point_maze", "ant_maze", "hfo"}
 
 
+def env_at(domain: str, c: float, **overrides):
+    """The domain's configured env (with ``overrides``) set to the task of complexity ``c``."""
+    env = envs.make(domain, **{**dict(envs.domain_config(domain).env), **overrides})
+    env.set_task(envs.domain_mapping(domain)(c))
+    return env
+
+
 def measure(domain: str, agent="still", episodes: int = 100, seed: int = 0,
             c: float = 0.0):
     """``(mean, half-width, n)`` of the performance at complexity ``c`` (friction's
     window: 0) of ``agent`` (``still``, ``random``, or a policy: observation -> action)
     over ``episodes`` episodes."""
     cfg = envs.domain_config(domain)
-    kwargs = dict(cfg.env)
-    if agent == "still" and domain in HELD:
-        kwargs["hold_agent"] = True
-    env = envs.make(domain, **kwargs)
-    env.set_task(envs.domain_mapping(domain)(c))
+    env = env_at(domain, c, **({"hold_agent": True} if agent == "still" and domain in HELD else {}))
     perf = get_performance(cfg.performance)
     space = env.action_space
     space.seed(seed)

@@ -19,9 +19,8 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-import envs  # noqa: E402
 from scripts.eval_modes import load_policy, model_path  # noqa: E402
-from scripts.initial_performance import measure  # noqa: E402
+from scripts.initial_performance import env_at, measure  # noqa: E402
 
 
 def mean_actions(domain: str, model, c: float, episodes: int, seed: int = 0):
@@ -29,10 +28,9 @@ def mean_actions(domain: str, model, c: float, episodes: int, seed: int = 0):
     episodes at complexity ``c``, one row each; None for a discrete action space."""
     import torch
     from gymnasium import spaces
-    env = envs.make(domain, **dict(envs.domain_config(domain).env))
+    env = env_at(domain, c)
     if not isinstance(env.action_space, spaces.Box):
         return None
-    env.set_task(envs.domain_mapping(domain)(c))
     obs = np.stack([env.reset(seed=seed + k)[0] for k in range(episodes)])
     with torch.no_grad():
         dist = model.policy.get_distribution(model.policy.obs_to_tensor(obs)[0])
