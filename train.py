@@ -10,7 +10,7 @@ from hydra.core.hydra_config import HydraConfig
 from hydra.types import RunMode
 from omegaconf import DictConfig
 
-from runner import ConfigError, NotApplicable
+from runner import ConfigError, FolderBusy, NotApplicable
 from runner.run import run
 
 
@@ -19,8 +19,10 @@ def main(cfg: DictConfig) -> float:
     hc = HydraConfig.get()
     try:
         return run(cfg, out_dir=Path(hc.runtime.output_dir))
-    except NotApplicable as e:
-        if hc.mode == RunMode.MULTIRUN:  # a sweep over the paper's matrix: skip the cell
+    except (NotApplicable, FolderBusy) as e:
+        # a sweep skips the cell: the paper's matrix has holes, and a run another
+        # process trains is that process's to finish
+        if hc.mode == RunMode.MULTIRUN:
             print(f"skipped: {e}", file=sys.stderr)
             return float("nan")
         print(e, file=sys.stderr)

@@ -2,7 +2,8 @@
 framework (curriculum/). ``train.py`` hands it the composed Hydra config."""
 
 from runner.config import ConfigError, NotApplicable, register_resolvers
+from runner.folder import FolderBusy
 
 register_resolvers()
 
-__all__ = ["ConfigError", "NotApplicable", "register_resolvers"]
+__all__ = ["ConfigError", "FolderBusy", "NotApplicable", "register_resolvers"]

@@ -2,13 +2,16 @@
 resolved config) and ``meta.json`` (commit, versions, host, times, attempts, status).
 Running the same config on the same folder again resumes (the method's own
 checkpoints) or skips a finished run; a folder holding another config stops, or with
-``replace=true`` is moved aside. What trains inside the folder is the caller's
-``train(cfg, out) -> final metric``: this module knows no method."""
+``replace=true`` is moved aside. One process at a time trains a folder: a second one
+launched on it while the first trains stops (:class:`FolderBusy`; a sweep skips the
+job), so two sweeps may share the seeds they cover. What trains inside the folder is
+the caller's ``train(cfg, out) -> final metric``: this module knows no method."""
 
 from __future__ import annotations
 
 import sys
 import time
+from contextlib import contextmanager
 from pathlib import Path
 from typing import Callable
 
@@ -37,10 +40,44 @@ def run_folders(root: Path, pattern: str = "*/*/seed=*") -> list[Path]:
 Train = Callable[[DictConfig, Path], float]
 
 
+class FolderBusy(ConfigError):
+    """Another process is training the run folder: a sweep skips the job, a single run
+    stops."""
+
+
+@contextmanager
+def held(out: Path):
+    """Hold ``out`` for this process: an exclusive ``flock`` on ``.<name>.lock`` beside
+    the folder (beside it, so that ``replace=true`` can move the folder aside while held),
+    or :class:`FolderBusy` when another process holds it. The operating system lets go
+    when the process ends, however it ends, so a killed run never leaves it held; on a
+    system without ``fcntl`` (Windows) nothing is locked."""
+    try:
+        import fcntl
+    except ImportError:  # pragma: no cover - not on Linux or macOS
+        yield
+        return
+    out.parent.mkdir(parents=True, exist_ok=True)
+    with open(out.parent / f".{out.name}.lock", "a") as lock:
+        try:
+            fcntl.flock(lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            raise FolderBusy(f"{out}: another process is training this run folder "
+                             f"(it holds {lock.name}); wait for it, or choose another "
+                             f"out_dir") from None
+        yield
+
+
 def run_in_folder(cfg: DictConfig, out: Path, train: Train, quiet: bool = False) -> float:
-    """``train`` in ``out`` with the folder's lifecycle; the final metric. A finished run
-    is not trained again: its recorded metric is returned."""
+    """``train`` in ``out`` with the folder's lifecycle, holding the folder (:func:`held`)
+    throughout; the final metric. A finished run is not trained again: its recorded
+    metric is returned."""
     out = Path(out)
+    with held(out):
+        return _run_held(cfg, out, train, quiet)
+
+
+def _run_held(cfg: DictConfig, out: Path, train: Train, quiet: bool) -> float:
     check_same_config(cfg, out)
     out.mkdir(parents=True, exist_ok=True)
     meta_path = out / "meta.json"

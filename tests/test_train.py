@@ -10,7 +10,7 @@ import envs
 from analysis.collect import find_runs
 from runner import ConfigError
 from runner.config import validate, worker_progressions
-from runner.folder import run_folders
+from runner.folder import FolderBusy, held, run_folders
 from runner.run import Run, run
 from tests.conftest import REPO
 
@@ -222,6 +222,24 @@ def test_two_job_sweep(tmp_path, launcher):
     for seed in (0, 1):
         meta = tmp_path / f"sweep/gridworld/friction_sampling/seed={seed}/meta.json"
         assert json.loads(meta.read_text())["status"] == "finished"
+
+
+def test_a_folder_another_process_trains_is_left_to_it(compose_cfg, tmp_path):
+    """Two sweeps over overlapping seeds: the one that finds a run folder held skips it
+    and trains the rest; a single run stops with one line."""
+    out = tmp_path / "sweep/gridworld/friction_sampling/seed=0"
+    with held(out):  # a lock of its own open file, as another process holds it
+        with pytest.raises(FolderBusy, match=r"seed=0: another process is training"):
+            run(compose_cfg("budget=smoke", "domain=gridworld"), out)
+        r = _cli("-m", "budget=smoke", "seed=0,1", f"hydra.sweep.dir={tmp_path}/sweep")
+        single = _cli("budget=smoke", f"out_dir='{out}'")
+    assert r.returncode == 0, r.stderr[-3000:]
+    assert "skipped: " in r.stderr and not (out / "meta.json").exists()
+    assert json.loads((out.with_name("seed=1") / "meta.json").read_text())["status"] == "finished"
+    assert single.returncode == 2 and "another process is training" in single.stderr
+    # let go: the folder trains
+    run(compose_cfg("budget=smoke", "domain=gridworld"), out)
+    assert json.loads((out / "meta.json").read_text())["status"] == "finished"
 
 
 def test_the_multiprocessing_sweep_trains_each_domain_with_its_own_workers():
