@@ -3,7 +3,7 @@ PY      := .venv/bin/python
 STAMP   := .venv/.installed
 export MUJOCO_GL ?= disable
 
-.PHONY: help install run test test-full bench tables figures archive restore status slurm-check clean
+.PHONY: help install run test test-full bench tables figures archive restore plans status slurm-check clean
 # unset: outputs/ and its archive results/runs/ (a run in both counts once), or the
 # committed aggregate results/runs.csv where neither is there; or folders / a runs.csv
 RUNS    ?=
@@ -46,6 +46,9 @@ archive: $(STAMP)  ## copy finished runs' small files (and unfinished HTS-CR sea
 
 restore: $(STAMP)  ## on a fresh machine: bring results/runs/ back into outputs/, so sweeps skip and continue
 	$(PY) scripts/archive.py --restore
+
+plans: $(STAMP)  ## each table's sweeps (results/plans/, conf/experiment/table_*.yaml) from its spec in analysis/layout.py
+	$(PY) -m analysis.plans
 
 status: $(STAMP)  ## where each sweep of results/plans/ stands (done, started, to do, core-hours left), into results/sweep_status.md
 	$(PY) scripts/sweep_status.py --plan $(PLANS) --out results/sweep_status.md

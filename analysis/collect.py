@@ -19,7 +19,9 @@ from pathlib import Path
 import pandas as pd
 from omegaconf import OmegaConf
 
+import runner.methods  # noqa: F401 - each method declares the domain blocks it trains with
 from runner.folder import is_replaced
+from runner.identity import differences
 
 COLUMNS = ["domain", "method", "baseline", "progression", "formulation", "workers", "noise",
            "seed", "step", "metric", "run"]
@@ -27,9 +29,9 @@ COLUMNS = ["domain", "method", "baseline", "progression", "formulation", "worker
 # included) and the domain's fixed sample-efficiency threshold; NaN where a runs.csv
 # written before them lacks them
 RUN_COLUMNS = ["budget", "env_steps", "search_steps", "threshold"]
-# how the tables and figures show a run, read from its config.yaml (the domain's
-# ``table`` node, the progression's or baseline's ``title``); a run or runs.csv written
-# before they existed takes them from the repository's config files
+# how the tables and figures show a run: from the repository's current config files (the
+# domain's ``table`` node, the progression's or baseline's ``title``), so a label changed
+# after a run re-tabulates it; a domain or method the repository lacks takes the run's own
 DISPLAY_COLUMNS = ["domain_label", "unit", "order", "metric_name", "label"]
 ALL_COLUMNS = COLUMNS + RUN_COLUMNS + DISPLAY_COLUMNS
 CONF = Path(__file__).resolve().parents[1] / "conf"
@@ -96,7 +98,9 @@ def load_run(path: Path) -> pd.DataFrame:
         "metric": ev.metric.astype(float), "run": str(path),
         "budget": OmegaConf.select(cfg, "total_steps", default=math.nan),
         "env_steps": search + int(ev.step.max()), "search_steps": search,
-        "threshold": OmegaConf.select(cfg, "domain.eval.threshold", default=math.nan),
+        # the current threshold, like the labels (reporting, not what the run trained with)
+        "threshold": repo_config("domain", str(cfg.domain.name)).get("eval", {}).get(
+            "threshold", OmegaConf.select(cfg, "domain.eval.threshold", default=math.nan)),
     })[ALL_COLUMNS]
 
 
@@ -107,26 +111,26 @@ def repo_config(group: str, name: str) -> dict:
 
 
 def domain_display(name: str, node=None) -> dict:
-    """A domain's label, unit, table order and metric name: from ``node`` (a run's
-    ``domain`` config) where it has them, else from ``conf/domain/<name>.yaml``, else
-    the name itself (unit "", last)."""
+    """A domain's label, unit, table order and metric name: from
+    ``conf/domain/<name>.yaml``, else from ``node`` (a run's ``domain`` config, for a
+    domain from outside the repository), else the name itself (unit "", last)."""
     repo = repo_config("domain", name)
-    table = OmegaConf.select(node, "table") if node is not None else None
-    table = table or repo.get("table") or {}
-    metric = (OmegaConf.select(node, "eval.metric") if node is not None else None) \
-        or repo.get("eval", {}).get("metric", "metric")
+    table = repo.get("table") or (OmegaConf.select(node, "table") if node is not None
+                                  else None) or {}
+    metric = repo.get("eval", {}).get("metric") \
+        or (OmegaConf.select(node, "eval.metric") if node is not None else None) or "metric"
     return {"domain_label": table.get("label", name), "unit": table.get("unit", ""),
             "order": int(table.get("order", 99)), "metric_name": metric}
 
 
 def method_label(cfg) -> str:
     """The row name: the baseline's title, or the progression's, with its noise and
-    worker count where not the defaults; the method's folder name where neither has
-    a title."""
+    worker count where not the defaults (the titles of the repository's current config
+    files first, then the run's own); the method's folder name where neither has one."""
     b, p = cfg.baseline, cfg.progression
     if b.name != "none":
-        return str(b.get("title") or repo_config("baseline", b.name).get("title") or b.name)
-    title = p.get("title") or repo_config("progression", p.name).get("title")
+        return str(repo_config("baseline", b.name).get("title") or b.get("title") or b.name)
+    title = repo_config("progression", p.name).get("title") or p.get("title")
     if not title:
         return str(cfg.method)
     title = str(title).replace("${progression.formulation}", str(p.get("formulation")))
@@ -138,19 +142,12 @@ def method_label(cfg) -> str:
 
 
 def default_label(method: str) -> str:
-    """A method's title from the repository's config files, for a table row with no run
-    yet: the baseline of that name, or the progression whose folder label it is."""
-    if (CONF / "baseline" / f"{method}.yaml").exists():
-        return str(repo_config("baseline", method).get("title") or method)
-    for path in sorted((CONF / "progression").glob("*.yaml")):
-        node = repo_config("progression", path.stem)
-        sub = {"${progression.formulation}": str(node.get("formulation"))}
-        label, title = str(node.get("label")), str(node.get("title") or method)
-        for k, v in sub.items():
-            label, title = label.replace(k, v), title.replace(k, v)
-        if label == method:
-            return title
-    return method
+    """A named method's title (``conf/method/<method>.yaml``, composed), for a table row
+    with no run yet; the name itself for a method that is not named there."""
+    if not (CONF / "method" / f"{method}.yaml").exists():
+        return method
+    from runner.compose import compose
+    return method_label(compose(f"method={method}"))
 
 
 def run_display(cfg) -> dict:
@@ -186,8 +183,9 @@ class Conflict(Exception):
 
 
 def difference(a: Path, b: Path) -> str | None:
-    """How two copies of a run differ (their commit, config or ``eval.csv``), or None
-    when they are the same run; the thinned logs of an archive are not compared."""
+    """How two copies of a run differ (their commit, what they train with, or their
+    ``eval.csv``), or None when they are the same run; the thinned logs of an archive
+    and the reporting keys of their configs are not compared."""
     def commit(p):
         try:
             return json.loads((p / "meta.json").read_text()).get("git_commit")
@@ -195,8 +193,10 @@ def difference(a: Path, b: Path) -> str | None:
             return None
     if commit(a) != commit(b):
         return f"commit {commit(a)} vs {commit(b)}"
-    if OmegaConf.load(a / "config.yaml") != OmegaConf.load(b / "config.yaml"):
-        return "config.yaml"
+    changed = differences(*(OmegaConf.to_container(OmegaConf.load(p / "config.yaml"),
+                                                   resolve=True) for p in (a, b)))
+    if changed:
+        return "config.yaml (" + "; ".join(changed[:3]) + ")"
     if (a / "eval.csv").read_bytes() != (b / "eval.csv").read_bytes():
         return "eval.csv"
     return None

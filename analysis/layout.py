@@ -1,7 +1,9 @@
-"""The layout of the paper's four tables: each table's rows (method folder names, with
-their labels) and domains, and which runs make up the comparison. Read by
-``analysis.tables`` (which fills and writes them), ``analysis.figures`` and
-``analysis.aggregate``."""
+"""The paper's four tables, each written once: its rows (named methods,
+``conf/method/<name>.yaml``, which are also their runs' folder names, with the row's
+label), its domains and seeds, and which runs make up the comparison. Read by
+``analysis.tables`` (which fills and writes them), ``analysis.figures``,
+``analysis.aggregate`` and ``analysis.plans`` (which writes each table's sweeps:
+``results/plans/<table>.txt`` and ``conf/experiment/table_<table>.yaml``)."""
 
 from __future__ import annotations
 
@@ -9,10 +11,12 @@ import pandas as pd
 
 from analysis.paper_values import DOMAINS
 
-# The paper's four tables: their rows (method folder names; a label of None takes the
-# method's title from its runs' config.yaml) and the paper's domains. Domain labels and
-# units come from the runs' config (``domain.table``). Methods and domains of the runs
-# that no table lists join the comparison table ("sota") after the paper's.
+# The paper's four tables: their rows (named methods; a label of None takes the method's
+# title from the config files), the paper's domains, and the seeds per domain where not
+# SEEDS (a domain name, or (method, domain), as the key). A row that an earlier table
+# lists is that table's run, reused. Domain labels and units come from the domains'
+# config (``domain.table``). Methods and domains of the runs that no table lists join the
+# comparison table ("sota") after the paper's.
 TABLES = {
     "sota": {
         "title": "Comparison with the state of the art (paper Table 5), plus two teachers "
@@ -20,18 +24,22 @@ TABLES = {
         "rows": [("friction_sampling", None), ("exponential", None),
                  ("hts_cr", "HTS-CR (final)"), ("rcg", None), ("alp_gmm", None), ("spdl", None),
                  ("uniform", None), ("target", None)],
-        "domains": DOMAINS, "groups": None, "open": True},
+        "domains": DOMAINS, "groups": None, "open": True,
+        # HTS-CR's search and final run cost 10 runs: 3 seeds where that is over 3 hours
+        # of one core (results/README.md)
+        "seeds": {("hts_cr", "predator_prey"): 3, ("hts_cr", "ant_maze"): 3}},
     "formulations": {
         "title": "Friction formulations (paper Table 2)",
         "rows": [("friction_speed", "Speed"), ("friction_sampling", "Sampling"),
                  ("friction_monotonic", "Monotonic")],
-        "domains": DOMAINS, "groups": None},
+        "domains": DOMAINS, "groups": None, "seeds": {"ant_maze": 3}},
     "multiprocessing": {
         "title": "Multiprocessing (paper Table 3): bold within each method's pair",
         "rows": [("friction_sampling", "Friction multi"), ("friction_sampling_w1", "Friction single"),
                  ("exponential", "Exponential multi"), ("exponential_w1", "Exponential single")],
         "domains": [d for d in DOMAINS if d != "hfo"],
         "groups": [("friction_sampling", "friction_sampling_w1"), ("exponential", "exponential_w1")],
+        "seeds": {"ant_maze": 3},
         "caption": "Single: `workers=1`, trained for the same total env steps T as the "
                    "domain's workers together (4 in the grid world, 8 elsewhere). PPO keeps "
                    "its rollout length per worker and its batch size, so it takes the same "
@@ -44,8 +52,23 @@ TABLES = {
         "rows": [("friction_sampling", "Standard"), ("friction_sampling_noise-local", "Short (local) noise"),
                  ("friction_sampling_noise-global", "Long (global) noise"),
                  ("friction_sampling_noise-random", "Random noise")],
-        "domains": DOMAINS, "groups": None},
+        "domains": DOMAINS, "groups": None, "seeds": {"ant_maze": 3}},
 }
+SEEDS = 5  # a cell's seeds where a table's "seeds" does not say otherwise
+
+
+def seeds(table: str, method: str, domain: str) -> int:
+    """How many seeds (0 .. n-1) ``table`` runs ``method`` on ``domain`` with."""
+    given = TABLES[table].get("seeds") or {}
+    return int(given.get((method, domain), given.get(domain, SEEDS)))
+
+
+def swept(table: str) -> list[str]:
+    """The methods whose runs ``table`` sweeps: its rows that no earlier table lists
+    (those are the earlier table's runs, reused)."""
+    names = list(TABLES)
+    earlier = {m for t in names[:names.index(table)] for m, _ in TABLES[t]["rows"]}
+    return [m for m, _ in TABLES[table]["rows"] if m not in earlier]
 
 
 def unlisted(methods) -> list:

@@ -5,10 +5,12 @@ defaults:
   - baseline: none
   - noise: none
   - budget: quick
-  - algo: ppo
-  - algorithm: custom           # or a named method of the tables (conf/algorithm/)
+  - ppo: ppo
   - _self_
+  - method: custom              # or a named method of the tables (conf/method/): after
+                                # _self_, so that one may set workers
 
+schema: 2                       # the config's schema (runner.identity: older runs migrate)
 seed: 0
 workers: ${domain.workers}      # parallel workers, each with its own progression
 vec_env: dummy                  # dummy | subproc (subproc is the design; dummy is faster on 2 cores)
@@ -22,7 +24,9 @@ progress_bar: true
 torch_threads: 1                # small MLPs: one thread per run is faster, and runs side by side scale
 replace: false                  # a run folder holding another config: stop (false), or move it
                                 # aside to <folder>.replaced-<time> and train afresh (true)
-method: ${method:${progression.label},${baseline.name},${noise.kind},${workers},${domain.workers}}
+# the run's folder name, derived from what it trains (a named method's is its name; a
+# budget's folder_suffix joins it): reporting, not identity
+method: ${method:${progression.label},${baseline.name},${noise.kind},${workers},${domain.workers},${budget.folder_suffix}}
 out_dir: outputs/${domain.name}/${method}/seed=${seed}
 
 hydra:

@@ -25,17 +25,23 @@ class NotApplicable(ConfigError):
     the paper's matrix skips the job, a single run stops."""
 
 
-def method_name(label: str, baseline: str, noise: str, workers, default_workers) -> str:
-    """The run's method folder: the baseline's name, or the progression's label with
-    ``_noise-<kind>`` and ``_w<workers>`` (when not the domain's default) appended."""
+def method_name(label: str, baseline: str, noise: str, workers, default_workers,
+                budget_suffix: str = "") -> str:
+    """The run's method folder, derived from what it trains: the baseline's name, or the
+    progression's label with ``_noise-<kind>`` and ``_w<workers>`` (when not the
+    domain's default) appended; then the budget's ``folder_suffix`` (``_long``; the
+    tables' ``quick`` and the tests' ``smoke`` add none), so one method at two budgets
+    has two folders. A named method (``conf/method/<name>.yaml``) derives its own name
+    (tested)."""
     if baseline != "none":
-        return str(baseline)
-    name = str(label)
-    if noise != "none":
-        name += f"_noise-{noise}"
-    if int(workers) != int(default_workers):
-        name += f"_w{int(workers)}"
-    return name
+        name = str(baseline)
+    else:
+        name = str(label)
+        if noise != "none":
+            name += f"_noise-{noise}"
+        if int(workers) != int(default_workers):
+            name += f"_w{int(workers)}"
+    return name + str(budget_suffix or "")
 
 
 def register_resolvers() -> None:
@@ -85,7 +91,7 @@ def validate(cfg: DictConfig) -> None:
     if features is not None:
         from runner.networks import FEATURES  # torch, only when one is asked for
         if not isinstance(features, dict) or features.get("name") not in FEATURES:
-            _fail("algo.features_extractor", features,
+            _fail("ppo.features_extractor", features,
                   f"null or {{name: one of {sorted(FEATURES)}, ...}}")
     if cfg.noise.kind not in NOISE_KINDS:
         _fail("noise.kind", cfg.noise.kind, list(NOISE_KINDS))
@@ -101,51 +107,9 @@ def validate(cfg: DictConfig) -> None:
         raise ConfigError(f"config error: domain.mapping: {e}") from None
 
 
-# keys (and the keys under them) that change nothing a run computes: a folder trained
-# with other values, or before they existed, resumes and is skipped as the same run
-DISPLAY_KEYS = ("progress_bar", "torch_threads", "replace", "domain.table", "domain.bench",
-                "progression.title", "baseline.title")
-
-
-# keys added to the schema after runs were made, with the value those runs used: a saved
-# config.yaml without the key is the same run as a request holding this value
-ADDED_KEYS = {"eval_from": None, "algo.features_extractor": None,
-              "baseline.replay_keep_low": 0.02,
-              "baseline.replay_keep_high": 0.98, "baseline.replay_alpha": 0.3}
-
-
-def is_display_key(key: str) -> bool:
-    return any(key == d or key.startswith(d + ".") for d in DISPLAY_KEYS)
-
-
-def _flat(d, prefix: str = "") -> dict:
-    out = {}
-    for k, v in d.items():
-        key = f"{prefix}{k}"
-        if isinstance(v, dict) and v:
-            out.update(_flat(v, key + "."))
-        else:
-            out[key] = v
-    return out
-
-
-def config_changes(saved: dict, requested: dict) -> list[str]:
-    """``key: old -> new`` for every setting that differs between a run folder's
-    ``config.yaml`` and the requested config (both resolved, plain)."""
-    a, b = _flat(saved), _flat(requested)
-    changed = []
-    for k in sorted(set(a) | set(b)):
-        old, new = a.get(k, "<absent>"), b.get(k, "<absent>")
-        if k in ADDED_KEYS and old == "<absent>" and new == ADDED_KEYS[k]:
-            continue
-        if not is_display_key(k) and old != new:
-            changed.append(f"{k}: {old!r} -> {new!r}")
-    return changed
-
-
 def ppo_settings(cfg: DictConfig) -> dict:
-    """``algo`` with the domain's ``ppo`` overrides, as a plain dict."""
-    return OmegaConf.to_container(OmegaConf.merge(cfg.algo, cfg.domain.get("ppo") or {}),
+    """``ppo`` with the domain's ``ppo`` overrides, as a plain dict."""
+    return OmegaConf.to_container(OmegaConf.merge(cfg.ppo, cfg.domain.get("ppo") or {}),
                                   resolve=True)
 
 

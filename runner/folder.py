@@ -17,7 +17,8 @@ from typing import Callable
 
 from omegaconf import DictConfig, OmegaConf
 
-from runner.config import ConfigError, config_changes
+from runner.config import ConfigError
+from runner.identity import differences, identity
 from runner.io import now, read_json, run_meta, write_json
 
 REPO = Path(__file__).resolve().parents[1]
@@ -78,7 +79,7 @@ def run_in_folder(cfg: DictConfig, out: Path, train: Train, quiet: bool = False)
 
 
 def _run_held(cfg: DictConfig, out: Path, train: Train, quiet: bool) -> float:
-    check_same_config(cfg, out)
+    check_same_run(cfg, out)
     out.mkdir(parents=True, exist_ok=True)
     meta_path = out / "meta.json"
     meta = read_json(meta_path) if meta_path.exists() else {}
@@ -89,6 +90,7 @@ def _run_held(cfg: DictConfig, out: Path, train: Train, quiet: bool) -> float:
         return float(meta["final_metric"])
     OmegaConf.save(cfg, out / "config.yaml", resolve=True)
     meta.update(run_meta(REPO))
+    meta.update(identity(OmegaConf.to_container(cfg, resolve=True)))
     meta.update({"domain": cfg.domain.name, "method": cfg.method, "seed": cfg.seed,
                  "status": "running", "total_steps": int(cfg.total_steps)})
     meta.setdefault("start_time", now())
@@ -148,15 +150,17 @@ def record_wall(out: Path) -> None:
         write_json(meta_path, meta)
 
 
-def check_same_config(cfg: DictConfig, out: Path) -> None:
-    """A folder that holds a run (finished or not) of another config is never resumed
-    or skipped as if it were this one: stop naming the differing keys, or with
-    ``replace=true`` move it aside and train afresh."""
+def check_same_run(cfg: DictConfig, out: Path) -> None:
+    """A folder that holds a run (finished or not) that trains with other values
+    (``runner.identity``: an older schema migrated first; reporting keys and the
+    folder's place do not count) is never resumed or skipped as if it were this one:
+    stop naming the differing keys, or with ``replace=true`` move it aside and train
+    afresh."""
     saved = out / "config.yaml"
     if not saved.exists():
         return
-    changes = config_changes(OmegaConf.to_container(OmegaConf.load(saved), resolve=True),
-                             OmegaConf.to_container(cfg, resolve=True))
+    changes = differences(OmegaConf.to_container(OmegaConf.load(saved), resolve=True),
+                          OmegaConf.to_container(cfg, resolve=True))
     if not changes:
         return
     if cfg.get("replace"):
@@ -166,5 +170,5 @@ def check_same_config(cfg: DictConfig, out: Path) -> None:
         return
     shown = "; ".join(changes[:8]) + (f"; and {len(changes) - 8} more" if len(changes) > 8 else "")
     raise ConfigError(
-        f"config error: {out} holds a run of another config ({shown}); rerun with "
+        f"config error: {out} holds a run that trains with other values ({shown}); rerun with "
         f"replace=true to move it aside and train afresh, or choose another out_dir")

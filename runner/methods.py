@@ -14,6 +14,7 @@ from typing import Callable
 from omegaconf import DictConfig
 
 from runner.folder import Train
+from runner.identity import DOMAIN_READS
 
 
 @dataclass(frozen=True)
@@ -26,10 +27,14 @@ class Method:
 METHODS: dict[str, Method] = {}
 
 
-def register(name: str, train: Train, applies=lambda domain: None) -> None:
+def register(name: str, train: Train, applies=lambda domain: None,
+             reads: tuple[str, ...] = ()) -> None:
+    """``reads``: the domain's blocks that this method alone trains with (beyond every
+    method's, ``runner.identity.DOMAIN_KEYS``), part of its runs' identity."""
     if name in METHODS:
         raise ValueError(f"method {name!r} is registered already")
     METHODS[name] = Method(train, applies)
+    DOMAIN_READS[name] = tuple(reads)
 
 
 def _ppo(cfg: DictConfig, out: Path) -> float:
@@ -53,5 +58,5 @@ def _hts_cr(cfg: DictConfig, out: Path) -> float:
 
 
 register("none", _ppo)
-register("rcg", _rcg, _rcg_applies)
+register("rcg", _rcg, _rcg_applies, reads=("rcg",))
 register("hts_cr", _hts_cr)

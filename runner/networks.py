@@ -1,5 +1,5 @@
 """Feature extractors a domain's PPO may use instead of SB3's flattening
-(``algo.features_extractor``; a domain sets it in its ``ppo:`` block)."""
+(``ppo.features_extractor``; a domain sets it in its ``ppo:`` block)."""
 
 from __future__ import annotations
 

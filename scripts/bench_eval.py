@@ -6,7 +6,7 @@ with each (default: a quick point-maze target-only run; the ratio of one run, th
 runs side by side in two processes).
 
     python scripts/bench_eval.py [--repeats 3] [--domains point_maze ant_maze]
-                                 [--run "domain=point_maze algorithm=target budget=quick"]
+                                 [--run "domain=point_maze method=target budget=quick"]
                                  [--no-run]
 """
 
@@ -35,7 +35,7 @@ def timed(fn) -> float:
 
 
 def one_evaluation(domain: str, repeats: int) -> dict:
-    cfg = compose(f"domain={domain}", "algorithm=target", "workers=1")
+    cfg = compose(f"domain={domain}", "method=target", "workers=1")
     venv = build_venv(cfg, worker_factories(cfg))
     model = PPO("MlpPolicy", venv, device="cpu", seed=0, verbose=0, **ppo_kwargs(cfg))
     evaluate = Evaluator(cfg)
@@ -73,7 +73,7 @@ def main(argv=None) -> None:
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--domains", nargs="*", default=["gridworld", "point_maze", "ant_maze",
                                                        "predator_prey", "hfo"])
-    ap.add_argument("--run", default="domain=point_maze algorithm=target budget=quick seed=0")
+    ap.add_argument("--run", default="domain=point_maze method=target budget=quick seed=0")
     ap.add_argument("--no-run", action="store_true", help="skip the whole-run timing")
     args = ap.parse_args(argv)
     print(f"{'domain':<16}{'episodes':>9}{'sequential s':>14}{'batched s':>11}{'speed-up':>10}")

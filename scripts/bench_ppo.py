@@ -51,7 +51,7 @@ def main(argv=None):
     args = ap.parse_args(argv)
     print(f"{'domain':<14}{'bare steps/s':>14}{'wrapped steps/s':>17}{'ratio':>8}")
     for domain in args.domains:
-        cfg = compose(f"domain={domain}", "algorithm=target")
+        cfg = compose(f"domain={domain}", "method=target")
         bare_fns = [functools.partial(bare, domain, i) for i in range(cfg.workers)]
         runs = {"bare": [], "wrapped": []}
         for _ in range(args.repeats):

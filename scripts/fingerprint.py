@@ -16,15 +16,15 @@ import hashlib
 from pathlib import Path
 
 MATRIX = [
-    *[(d, "algorithm=friction") for d in ("gridworld", "point_maze", "directional_point_maze",
+    *[(d, "method=friction_sampling") for d in ("gridworld", "point_maze", "directional_point_maze",
                                           "ant_maze", "hfo", "predator_prey")],
-    *[(d, f"algorithm={a}") for d in ("gridworld", "point_maze")
+    *[(d, f"method={a}") for d in ("gridworld", "point_maze")
       for a in ("target", "uniform", "exponential", "rcg")],
     ("gridworld", "progression=linear"),
-    ("gridworld", "algorithm=friction noise=local"),
-    ("gridworld", "algorithm=friction noise=random"),
-    ("point_maze", "algorithm=exponential workers=1"),
-    ("gridworld", "algorithm=hts_cr"),
+    ("gridworld", "method=friction_sampling noise=local"),
+    ("gridworld", "method=friction_sampling noise=random"),
+    ("point_maze", "method=exponential workers=1"),
+    ("gridworld", "method=hts_cr"),
 ]
 
 
@@ -42,7 +42,7 @@ def main(argv=None) -> None:
     for domain, overrides in MATRIX:
         extra = overrides.split()
         # HTS-CR's search spends 10 runs: keep it a few seconds
-        steps = args.steps // 2 if "algorithm=hts_cr" in extra else args.steps
+        steps = args.steps // 2 if "method=hts_cr" in extra else args.steps
         cfg = compose(f"domain={domain}", *extra, "budget=smoke", f"total_steps={steps}",
                       "progress_bar=false", "seed=3")
         out = args.out / domain / "_".join(o.replace("=", "-") for o in extra)

@@ -78,8 +78,8 @@ done
 echo "slurm-check: $(sinfo -h -o '%P %D node(s) %T %c CPUs' 2>&1)"
 
 SWEEP="$WORK/sweep"
-echo "slurm-check: python train.py -m domain=gridworld algorithm=friction,target seed=0,1 budget=smoke hydra/launcher=slurm ..."
-"$PY" train.py -m domain=gridworld algorithm=friction,target seed=0,1 budget=smoke \
+echo "slurm-check: python train.py -m domain=gridworld method=friction_sampling,target seed=0,1 budget=smoke hydra/launcher=slurm ..."
+"$PY" train.py -m domain=gridworld method=friction_sampling,target seed=0,1 budget=smoke \
   progress_bar=false hydra/launcher=slurm hydra.launcher.partition=debug \
   hydra.launcher.cpus_per_task=1 hydra.launcher.mem_gb=1 hydra.launcher.timeout_min=15 \
   hydra.sweep.dir="$SWEEP" 2>&1 | tee "$WORK/log/sweep.log" \

@@ -122,9 +122,11 @@ def test_a_conflicting_copy_of_a_run_is_refused_by_name(tmp_path, change, capsys
         (run / "eval.csv").write_text("step,metric,episodes\n0,0.0,10\n1000,0.6,10\n")
     elif change == "commit":
         (run / "meta.json").write_text(json.dumps({"status": "finished", "git_commit": "abc"}))
-    else:
-        (run / "config.yaml").write_text((run / "config.yaml").read_text()
-                                         .replace("seed: 0", "seed: 0\nworkers_note: 1"))
+    else:  # a key it trains with; a reporting key (its label) alone is the same run
+        text = (run / "config.yaml").read_text()
+        (run / "config.yaml").write_text(text.replace("threshold: 0.8", "threshold: 0.5"))
+        assert len(collect([tmp_path / "outputs", tmp_path / "runs"])[0]) == 2
+        (run / "config.yaml").write_text(text.replace("workers: 8", "workers: 4"))
     with pytest.raises(Conflict, match=r"point_maze/friction_sampling/seed=0 is in .* not the "
                                        r"same run"):
         collect([tmp_path / "outputs", tmp_path / "runs"])

@@ -20,7 +20,7 @@ CASES = {  # small budgets: a few rollouts on either side of the first checkpoin
 
 
 def _cmd(out, domain):
-    return [sys.executable, "train.py", f"domain={domain}", "algorithm=friction",
+    return [sys.executable, "train.py", f"domain={domain}", "method=friction_sampling",
             "budget=smoke", "seed=5", "progress_bar=false", f"out_dir={out}", *CASES[domain]]
 
 

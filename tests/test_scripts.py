@@ -116,10 +116,10 @@ def test_compare_groups_prints_each_groups_statistics(tmp_path, capsys):
 def test_bench_eval_times_one_evaluation_and_a_whole_run_both_ways(capsys):
     from scripts.bench_eval import main
     main(["--domains", "gridworld", "--repeats", "1",
-          "--run", "domain=gridworld algorithm=target budget=smoke seed=0"])
+          "--run", "domain=gridworld method=target budget=smoke seed=0"])
     out = capsys.readouterr().out.splitlines()
     assert out[1].split()[:2] == ["gridworld", "50"] and out[1].endswith("x")
-    assert out[2].startswith("whole run (domain=gridworld algorithm=target budget=smoke "
+    assert out[2].startswith("whole run (domain=gridworld method=target budget=smoke "
                              "seed=0): sequential ") and "speed-up" in out[2]
 
 
@@ -152,7 +152,7 @@ def test_sweep_status_expands_a_plan_and_costs_what_is_left(tmp_path):
     # the command line's seeds win over the experiment's range(0,5); RCG is n/a on HFO
     plan = tmp_path / "plan.txt"
     plan.write_text("# a comment\n+experiment=table_sota domain=gridworld,hfo "
-                    "algorithm=friction,rcg,hts_cr seed=0,1,2  # three seeds\n")
+                    "method=friction_sampling,rcg,hts_cr seed=0,1,2  # three seeds\n")
     cells = status([plan], (outputs, archive))
     assert sorted(cells) == [("gridworld", "friction_sampling"), ("gridworld", "hts_cr"),
                              ("gridworld", "rcg"), ("hfo", "friction_sampling"),

@@ -106,7 +106,7 @@ def test_the_yaml_holds_the_librarys_defaults(name):
 @pytest.mark.parametrize("domain", DOMAINS)
 @pytest.mark.parametrize("name", ["alp_gmm", "spdl"])
 def test_each_teacher_trains_a_smoke_run_on_every_domain(compose_cfg, tmp_path, name, domain):
-    cfg = compose_cfg(f"domain={domain}", f"algorithm={name}", "budget=smoke")
+    cfg = compose_cfg(f"domain={domain}", f"method={name}", "budget=smoke")
     assert run(cfg, tmp_path / "r", quiet=True) >= 0
     assert cfg.method == name and (tmp_path / "r/curriculum.csv").exists()
 
@@ -115,7 +115,7 @@ def test_a_teachers_run_logs_its_state_and_plots_its_sampling(compose_cfg, tmp_p
     import pandas as pd
 
     from scripts.plot_run import plot_run, sampling_heatmap
-    cfg = compose_cfg("domain=gridworld", "algorithm=spdl", "budget=smoke",
+    cfg = compose_cfg("domain=gridworld", "method=spdl", "budget=smoke",
                       "total_steps=8192", "progression.update_every=10")
     run(cfg, tmp_path / "r", quiet=True)
     log = pd.read_csv(tmp_path / "r/teacher.csv")
@@ -134,7 +134,7 @@ def test_a_shared_teacher_learns_from_every_worker(compose_cfg, tmp_path):
 
     from runner import ConfigError
     from runner.config import validate, worker_progressions
-    cfg = compose_cfg("domain=gridworld", "algorithm=alp_gmm", "progression.shared=true",
+    cfg = compose_cfg("domain=gridworld", "method=alp_gmm", "progression.shared=true",
                       "progression.fit_every=20", "progression.bootstrap=20",
                       "budget=smoke", "total_steps=4096")
     handles = worker_progressions(cfg)
@@ -146,5 +146,5 @@ def test_a_shared_teacher_learns_from_every_worker(compose_cfg, tmp_path):
     episodes = len(pd.read_csv(tmp_path / "r/curriculum.csv"))
     assert log.episodes.iloc[-1] == episodes
     with pytest.raises(ConfigError) as e:
-        validate(compose_cfg("algorithm=alp_gmm", "progression.shared=true", "vec_env=subproc"))
+        validate(compose_cfg("method=alp_gmm", "progression.shared=true", "vec_env=subproc"))
     assert str(e.value).startswith("config error: progression.shared=True is invalid")

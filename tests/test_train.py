@@ -84,11 +84,11 @@ def test_a_folder_of_another_config_stops_naming_the_keys_or_is_replaced(compose
                                                                          tmp_path, capsys):
     cfg, out, final = _train(compose_cfg, tmp_path, "domain=gridworld")
     changed = compose_cfg("budget=smoke", "domain=gridworld", "total_steps=3072",
-                          "domain.eval.episodes=3")
-    with pytest.raises(ConfigError, match=r"domain.eval.episodes: 50 -> 3; "
-                                          r"total_steps: 2048 -> 3072\).*replace=true"):
+                          "eval_episodes=3")
+    with pytest.raises(ConfigError, match=r"eval_episodes: 2 -> 3; eval_interval: 1024 -> "
+                                          r"1536; total_steps: 2048 -> 3072\).*replace=true"):
         run(changed, out)
-    # display-only keys resume as the same run
+    # keys that change nothing it trains with resume as the same run
     assert run(compose_cfg("budget=smoke", "domain=gridworld", "progress_bar=true"), out) == final
     run(compose_cfg("budget=smoke", "domain=gridworld", "total_steps=3072", "replace=true"), out)
     aside = list(tmp_path.glob("run.replaced-*"))
@@ -243,11 +243,10 @@ def test_a_folder_another_process_trains_is_left_to_it(compose_cfg, tmp_path):
 
 
 def test_the_multiprocessing_sweep_trains_each_domain_with_its_own_workers():
-    """Hydra's sweeper reads its parameters resolved against the sweep's own config (the
-    default domain, 4 workers), so the multi-worker value must reach each job unresolved:
-    the point maze's multi-worker runs are Table 5's 8-worker runs, not new 4-worker ones."""
+    """The table's methods carry their worker counts: the one-worker methods set one, the
+    others keep the domain's, resolved in each job (the point maze's multi-worker runs
+    are Table 5's 8-worker runs, not new 4-worker ones)."""
     from hydra import compose, initialize_config_dir
-    from hydra.core.override_parser.overrides_parser import OverridesParser
     from omegaconf import OmegaConf
 
     from runner.compose import CONF, compose_all
@@ -255,13 +254,14 @@ def test_the_multiprocessing_sweep_trains_each_domain_with_its_own_workers():
     with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
         params = OmegaConf.to_container(
             compose("config", [exp], return_hydra_config=True).hydra.sweeper.params, resolve=True)
-    workers = list(OverridesParser.create().parse_override(
-        f"workers={params['workers']}").sweep_string_iterator())
     counts = {}
     for domain in params["domain"].split(","):
-        jobs = compose_all([exp, f"domain={domain}", f"workers={w}"] for w in workers)
+        jobs = compose_all([exp, f"domain={domain}", f"method={m}"]
+                           for m in params["method"].split(","))
         counts[domain] = jobs[0].domain.workers
-        assert {job.workers for job in jobs} == {1, counts[domain]}, domain
+        assert {j.method: j.workers for j in jobs} == {
+            "friction_sampling": counts[domain], "friction_sampling_w1": 1,
+            "exponential": counts[domain], "exponential_w1": 1}, domain
     assert counts["point_maze"] == 8 and counts["gridworld"] == 4
 
 
@@ -287,7 +287,7 @@ def test_every_parameter_a_run_builds_with_is_in_its_config(compose_cfg, tmp_pat
         assert set(cfg.noise) - {"kind"} == set(params), kind
         if kind != "none":
             noise_for(cfg)  # builds from the config's values alone
-    cfg = compose_cfg("domain=point_maze", "algorithm=exponential")
+    cfg = compose_cfg("domain=point_maze", "method=exponential")
     assert [p.s for p in worker_progressions(cfg)] == exponential_slopes(
         cfg.workers, cfg.progression.s_min, cfg.progression.s_max)
     cfg = compose_cfg("domain=gridworld", "baseline=rcg", "baseline.n_states=300")
@@ -306,7 +306,7 @@ def test_every_parameter_a_run_builds_with_is_in_its_config(compose_cfg, tmp_pat
 def test_a_domain_can_train_with_a_small_cnn(compose_cfg, tmp_path):
     """Predator-prey's own PPO (docs/design.md, "PPO"): the CNN, and γ 0.95 for PPO and
     for the reward normaliser alike."""
-    cfg = compose_cfg("domain=predator_prey", "algorithm=target", "budget=smoke",
+    cfg = compose_cfg("domain=predator_prey", "method=target", "budget=smoke",
                       "domain.ppo.features_extractor={name: small_cnn, features_dim: 32}")
     run(cfg, tmp_path / "r", quiet=True)
     from stable_baselines3 import PPO
@@ -314,11 +314,11 @@ def test_a_domain_can_train_with_a_small_cnn(compose_cfg, tmp_path):
     from runner.ppo import build_venv, worker_factories
     model = PPO.load(tmp_path / "r/model.zip", device="cpu")
     assert type(model.policy.features_extractor).__name__ == "SmallCNN"
-    assert model.gamma == 0.95 and cfg.algo.gamma == 0.99
+    assert model.gamma == 0.95 and cfg.ppo.gamma == 0.99
     venv = build_venv(cfg, worker_factories(cfg))
     assert venv.gamma == 0.95
     venv.close()
     with pytest.raises(ConfigError) as e:
-        validate(compose_cfg("algo.features_extractor={name: big_cnn}"))
-    assert str(e.value) == ("config error: algo.features_extractor={'name': 'big_cnn'} is "
+        validate(compose_cfg("ppo.features_extractor={name: big_cnn}"))
+    assert str(e.value) == ("config error: ppo.features_extractor={'name': 'big_cnn'} is "
                             "invalid; allowed: null or {name: one of ['small_cnn'], ...}")

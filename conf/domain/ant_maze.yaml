@@ -30,8 +30,8 @@ budgets:                      # total env steps per run, by budget (conf/budget/
   quick: 3850000              # the calibration rule (docs/design.md, "Budgets"): Uniform
                                 # (seed 100 alone, 4M) first reaches 90% of its final 0.567
                                 # at 1,906,688 steps: scripts/calibrate_budget.py
-  paper: 10000000
-ppo: {}                       # overrides of conf/algo/ppo.yaml for this domain
+  long: 10000000
+ppo: {}                       # overrides of conf/ppo/ppo.yaml for this domain
 rcg:
   episode_length: 2000          # the cap: iterations are sized as if every episode ran to it
   walk_action_repeat: 5         # env steps per random decision of a walk: as far as random

@@ -27,8 +27,8 @@ budgets:                      # total env steps per run, by budget (conf/budget/
   quick: 1000000               # the calibration rule (docs/design.md, "Budgets"): Uniform, seeds
                                 # 100-102, 1M steps each, never succeeds from S (final level 0,
                                 # peak 0.7% at 20k), so the cap: scripts/calibrate_budget.py
-  paper: 1000000
-ppo: {}                       # overrides of conf/algo/ppo.yaml for this domain
+  long: 1000000
+ppo: {}                       # overrides of conf/ppo/ppo.yaml for this domain
 rcg:
   episode_length: 50           # the cap: iterations are sized as if every episode ran to it
   walk_action_repeat: 1         # one move per decision: walks cover the grid already

@@ -36,5 +36,5 @@ budgets:
                                 # (seeds 100-102, 1M each) first reaches 90% of its final 0.542
                                 # at 525,824 steps; twice that is past the calibration's 1M,
                                 # the cap: scripts/calibrate_budget.py
-  paper: 3000000
+  long: 3000000
 ppo: {}

@@ -28,8 +28,8 @@ budgets:                      # total env steps per run, by budget (conf/budget/
   quick: 2050000              # the calibration rule (docs/design.md, "Budgets"): Uniform's mean
                                 # (seeds 100-102, 3M each) first reaches 90% of its final 0.989
                                 # at 1,024,000 steps: scripts/calibrate_budget.py
-  paper: 5000000
-ppo: {}                       # overrides of conf/algo/ppo.yaml for this domain
+  long: 5000000
+ppo: {}                       # overrides of conf/ppo/ppo.yaml for this domain
 rcg:
   episode_length: 300          # the cap: iterations are sized as if every episode ran to it
   walk_action_repeat: 2         # env steps per random decision of a walk: walks average 1.05 cells (0.52 at 1): scripts/rcg_walks.py

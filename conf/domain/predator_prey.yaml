@@ -40,8 +40,8 @@ budgets:                      # total env steps per run, by budget (conf/budget/
                                 # (seeds 100-102, 2M each, γ 0.95 and the CNN) first reaches 90%
                                 # of its final 354.0 steps at 1,689,600; twice that is past the
                                 # calibration's 2M, the cap: scripts/calibrate_budget.py
-  paper: 5000000
-ppo:                          # overrides of conf/algo/ppo.yaml for this domain, the same
+  long: 5000000
+ppo:                          # overrides of conf/ppo/ppo.yaml for this domain, the same
                               # for every method (docs/design.md, "PPO"): measured at the
                               # easiest task, seed 1234, 200k steps, training episode length
                               # over the five 40k fifths: MLP 0.99 22.8 -> 19.4, MLP 0.95

@@ -6,7 +6,7 @@
 #   python scripts/calibrate_budget.py calibration/gridworld/uniform
 # The ant: one seed (seed=100), capped as its domain file says.
 defaults:
-  - override /algorithm: uniform
+  - override /method: uniform
 total_steps: ${domain.calibration.steps}
 eval_every: ${domain.calibration.eval_every}
 hydra:

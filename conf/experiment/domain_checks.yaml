@@ -13,4 +13,4 @@ hydra:
   sweeper:
     params:
       domain: directional_point_maze,ant_maze,predator_prey,hfo
-      algorithm: target,friction
+      method: target,friction_sampling

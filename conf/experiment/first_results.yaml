@@ -8,5 +8,5 @@ hydra:
   sweeper:
     params:
       domain: gridworld,point_maze
-      algorithm: target,uniform,friction,exponential,rcg,hts_cr
+      method: target,uniform,friction_sampling,exponential,rcg,hts_cr
       seed: range(0,5)

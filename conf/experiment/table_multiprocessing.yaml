@@ -1,13 +1,12 @@
 # @package _global_
-# Multi- vs single-worker (paper Table 3): workers=1 is the single-process variant
-# (s = 1; one interval); the domain's worker count is the multi-process one.
-#   python train.py -m +experiment=table_multiprocessing budget=quick && make tables
+# Multiprocessing (paper Table 3): bold within each method's pair
+# Every row on every domain, seeds 0-4 (a reused row's runs are skipped as
+# finished; results/plans/ has the seeds each cell runs). Written by
+# `python -m analysis.plans` from analysis/layout.py (edit that):
+#   python train.py -m +experiment=table_multiprocessing budget=quick progress_bar=false hydra/launcher=joblib hydra.launcher.n_jobs=2
 hydra:
   sweeper:
     params:
       domain: gridworld,point_maze,directional_point_maze,ant_maze,predator_prey
-      progression: friction,exponential
-      # the domain's own count, resolved in each job: `$\{...\}` is Hydra's escape, as
-      # `${domain.workers}` here would resolve once, for the first domain, before the sweep
-      workers: 1,$\{domain.workers\}
+      method: friction_sampling,friction_sampling_w1,exponential,exponential_w1
       seed: range(0,5)

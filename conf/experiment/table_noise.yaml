@@ -1,11 +1,12 @@
 # @package _global_
-# Noise on the mapping (paper Table 4), friction with unchanged parameters:
-#   python train.py -m +experiment=table_noise budget=quick && make tables
-defaults:
-  - override /progression: friction
+# Noise on the mapping (paper Table 4)
+# Every row on every domain, seeds 0-4 (a reused row's runs are skipped as
+# finished; results/plans/ has the seeds each cell runs). Written by
+# `python -m analysis.plans` from analysis/layout.py (edit that):
+#   python train.py -m +experiment=table_noise budget=quick progress_bar=false hydra/launcher=joblib hydra.launcher.n_jobs=2
 hydra:
   sweeper:
     params:
-      domain: gridworld,point_maze,directional_point_maze,ant_maze,predator_prey,hfo
-      noise: none,local,global,random
+      domain: gridworld,point_maze,directional_point_maze,ant_maze,hfo,predator_prey
+      method: friction_sampling,friction_sampling_noise-local,friction_sampling_noise-global,friction_sampling_noise-random
       seed: range(0,5)

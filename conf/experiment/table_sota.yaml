@@ -1,15 +1,12 @@
 # @package _global_
-# The comparison with the state of the art (paper Table 5), plus Uniform, target only
-# and the two teachers (ALP-GMM, SPDL), 5 seeds each:
+# Comparison with the state of the art (paper Table 5), plus two teachers (ALP-GMM, SPDL), Uniform and target only
+# Every row on every domain, seeds 0-4 (a reused row's runs are skipped as
+# finished; results/plans/ has the seeds each cell runs). Written by
+# `python -m analysis.plans` from analysis/layout.py (edit that):
 #   python train.py -m +experiment=table_sota budget=quick progress_bar=false hydra/launcher=joblib hydra.launcher.n_jobs=2
-#   make archive && make tables && make figures
-# One domain at a time: add domain=<name> (the command line wins over the list below).
-# Methods in this order so the cheap ones finish first; HTS-CR costs 10 runs' steps
-# (results/README.md says where it runs 5 seeds or 3). RCG on predator-prey and HFO is
-# skipped (n/a).
 hydra:
   sweeper:
     params:
-      domain: gridworld,point_maze,directional_point_maze,ant_maze,predator_prey,hfo
-      algorithm: target,uniform,friction,exponential,rcg,alp_gmm,spdl,hts_cr
+      domain: gridworld,point_maze,directional_point_maze,ant_maze,hfo,predator_prey
+      method: friction_sampling,exponential,hts_cr,rcg,alp_gmm,spdl,uniform,target
       seed: range(0,5)

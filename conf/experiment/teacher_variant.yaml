@@ -13,6 +13,6 @@ hydra:
     subdir: ${domain.name}/${method}_shared-${progression.shared}/seed=${seed}
   sweeper:
     params:
-      algorithm: alp_gmm,spdl
+      method: alp_gmm,spdl
       progression.shared: false,true
       seed: 100,101,102

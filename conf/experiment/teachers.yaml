@@ -7,5 +7,5 @@ hydra:
   sweeper:
     params:
       domain: gridworld,point_maze
-      algorithm: alp_gmm,spdl
+      method: alp_gmm,spdl
       seed: range(0,5)
