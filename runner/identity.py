@@ -19,6 +19,8 @@ import hashlib
 import json
 from typing import Callable
 
+from omegaconf import OmegaConf
+
 SCHEMA = 2
 
 
@@ -69,7 +71,7 @@ def migrate(config: dict) -> dict:
 
 # the domain keys every method trains with (its env, mapping, performance measure and
 # evaluation mode); its budgets, workers and ppo block enter through total_steps, workers
-# and the merged PPO settings, and each method adds its own (:func:`method_keys`)
+# and the merged PPO settings, and a method adds the blocks it alone reads (DOMAIN_READS)
 DOMAIN_KEYS = ("name", "entry_point", "evaluate", "env", "mapping", "performance",
                "initial_performance", "target_performance")
 # the run's own keys it trains with (checkpoint_every, torch_threads, progress_bar and
@@ -102,7 +104,9 @@ def training_view(config: dict) -> dict:
         # the evaluation grid: eval_every, or the budget's number of evaluations
         eval_interval=config.get("eval_every")
         or (max(1, int(config["total_steps"]) // int(evals)) if evals else None),
-        ppo={**(config.get("ppo") or {}), **(d.get("ppo") or {})},
+        # merged as training merges them (runner.config.ppo_settings)
+        ppo=OmegaConf.to_container(OmegaConf.merge(config.get("ppo") or {},
+                                                   d.get("ppo") or {})),
         noise=config.get("noise") or {"kind": "none"},
         progression=_named(config.get("progression")), baseline=_named(baseline))
     return view
