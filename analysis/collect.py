@@ -9,6 +9,8 @@ without the run folders."""
 
 from __future__ import annotations
 
+import copy
+import functools
 import json
 import math
 import os
@@ -105,7 +107,13 @@ def load_run(path: Path) -> pd.DataFrame:
 
 
 def repo_config(group: str, name: str) -> dict:
-    """``conf/<group>/<name>.yaml`` as a plain dict, interpolations unresolved."""
+    """``conf/<group>/<name>.yaml`` as a plain dict, interpolations unresolved (a copy:
+    each file is read once per process, though every run of a table asks for it)."""
+    return copy.deepcopy(_read_repo_config(group, name))
+
+
+@functools.lru_cache(maxsize=None)
+def _read_repo_config(group: str, name: str) -> dict:
     path = CONF / group / f"{name}.yaml"
     return OmegaConf.to_container(OmegaConf.load(path), resolve=False) if path.exists() else {}
 

@@ -81,14 +81,15 @@ def main(argv=None) -> None:
     ap.add_argument("--check", action="store_true",
                     help="write nothing; exit 1 if a file differs from what the spec gives")
     args = ap.parse_args(argv)
-    stale = [p for p, text in files().items() if not p.exists() or p.read_text() != text]
+    wanted = files()
+    stale = [p for p, text in wanted.items() if not p.exists() or p.read_text() != text]
     if args.check:
         for p in stale:
             print(f"{p.relative_to(REPO)} is not what analysis/layout.py gives: run "
                   "python -m analysis.plans", file=sys.stderr)
         sys.exit(1 if stale else 0)
     for p in stale:
-        p.write_text(files()[p])
+        p.write_text(wanted[p])
         print(f"wrote {p.relative_to(REPO)}")
 
 
