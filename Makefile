@@ -3,10 +3,12 @@ PY      := .venv/bin/python
 STAMP   := .venv/.installed
 export MUJOCO_GL ?= disable
 
-.PHONY: help install run test test-full bench tables figures archive restore plans status slurm-check clean
+.PHONY: help install run test test-full bench tables figures archive restore plans traces status slurm-check clean
 # unset: outputs/ and its archive results/runs/ (a run in both counts once), or the
 # committed aggregate results/runs.csv where neither is there; or folders / a runs.csv
 RUNS    ?=
+# every archived run's traces (the shell's glob: after `make archive` has copied the new runs)
+TRACES   = $(PY) scripts/run_traces.py results/runs/*/*/seed=* --out results/traces.csv
 # the sweep plans `make status` reports on, the comparison first
 PLANS   := results/plans/table_sota.txt $(filter-out results/plans/table_sota.txt,$(sort $(wildcard results/plans/*.txt)))
 
@@ -41,11 +43,15 @@ tables: $(STAMP)  ## the paper's tables, the aggregate and the ablation claims (
 figures: $(STAMP)  ## learning curves from the same runs as tables, and Figures 2 and 5
 	$(PY) -m analysis.figures $(if $(RUNS),--runs $(RUNS)) --out results/figures
 
-archive: $(STAMP)  ## copy finished runs' small files (and unfinished HTS-CR searches) to results/runs/
+archive: $(STAMP)  ## copy finished runs' small files (and unfinished HTS-CR searches) to results/runs/, then make traces
 	$(PY) scripts/archive.py
+	$(TRACES)
 
 restore: $(STAMP)  ## on a fresh machine: bring results/runs/ back into outputs/, so sweeps skip and continue
 	$(PY) scripts/archive.py --restore
+
+traces: $(STAMP)  ## every archived run's peak, end, c and performance by quarter, target episodes and wall time, into results/traces.csv
+	$(TRACES)
 
 plans: $(STAMP)  ## each table's sweeps (results/plans/, conf/experiment/table_*.yaml) from its spec in analysis/layout.py
 	$(PY) -m analysis.plans

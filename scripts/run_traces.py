@@ -6,6 +6,7 @@ the target and the episodes played there. It reads ``eval.csv``, ``curriculum.cs
 
     python scripts/run_traces.py results/runs/ant_maze/friction_sampling/seed=*
     python scripts/run_traces.py outputs/predator_prey/*/seed=* --parts 5
+    make traces    # every archived run, by quarter, with its wall time: results/traces.csv
 """
 
 from __future__ import annotations
@@ -18,6 +19,7 @@ import pandas as pd
 from target_episodes import target_columns  # this folder, on the path when run as a script
 
 from analysis.collect import run_file
+from runner.folder import wall_whole
 from runner.io import read_json
 
 
@@ -26,12 +28,15 @@ def run_traces(run: Path, parts: int = 4) -> dict:
     ``parts`` equal spans by the env step an episode ended at."""
     ev = pd.read_csv(run / "eval.csv")
     peak = ev.loc[ev.metric.idxmax()]
+    meta = read_json(run / "meta.json")
     row = {"run": str(run), "peak": float(peak.metric), "peak_step": int(peak.step),
-           "end": float(ev.metric.iloc[-1])}
+           "end": float(ev.metric.iloc[-1]), "wall_seconds": meta.get("wall_seconds"),
+           "wall_whole": wall_whole(meta), "attempts": meta.get("attempts"),
+           "commit": str(meta.get("git_commit", ""))[:7]}
     cur_file = run_file(run, "curriculum.csv")
     if cur_file is None:
         return row
-    total = read_json(run / "meta.json")["total_steps"]
+    total = meta["total_steps"]
     cur = pd.read_csv(cur_file)
     span = np.minimum((cur.step * parts // total).astype(int), parts - 1)
     by_part = cur.groupby(span)
@@ -50,6 +55,9 @@ def main(argv=None) -> pd.DataFrame:
                     help="run folders (with eval.csv and meta.json), under outputs/ or archived")
     ap.add_argument("--parts", type=int, default=4,
                     help="equal spans of the budget for the training means (default: quarters)")
+    ap.add_argument("--out", type=Path, default=None,
+                    help="write every run's row to this CSV (domain, method, seed first) "
+                         "instead of printing the runs side by side")
     args = ap.parse_args(argv)
     if args.parts < 1:
         ap.error("--parts must be at least 1")
@@ -59,6 +67,14 @@ def main(argv=None) -> pd.DataFrame:
     df = pd.DataFrame([run_traces(r, args.parts) for r in runs])
     if "first_target_step" in df:
         df = df.astype({"first_target_step": "Int64"})
+    if args.out is not None:
+        where = pd.DataFrame([{"domain": r.parent.parent.name, "method": r.parent.name,
+                               "seed": int(r.name.split("=")[1])} for r in runs])
+        table = pd.concat([where, df.drop(columns="run")], axis=1)
+        table.sort_values(["domain", "method", "seed"]).to_csv(args.out, index=False,
+                                                                float_format="%.4g")
+        print(f"{len(table)} runs -> {args.out}")
+        return df
     shown = df.astype(object).where(df.notna(), "—")
     shown.index = [f"{r.parent.name}/{r.name}" for r in runs]
     print(shown.drop(columns="run").T.to_string(float_format=lambda v: f"{v:.3f}"))

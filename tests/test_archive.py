@@ -4,6 +4,7 @@ folders by the tables, figures and scripts; copies of a run combine, conflicts s
 import gzip
 import json
 import shutil
+import sys
 
 import pandas as pd
 import pytest
@@ -11,6 +12,7 @@ import pytest
 from analysis import tables
 from analysis.collect import Conflict, collect, load, run_file
 from scripts.archive import THIN, archive
+from tests.conftest import REPO
 from tests.test_analysis import fake_run, synthetic
 
 
@@ -134,3 +136,16 @@ def test_a_conflicting_copy_of_a_run_is_refused_by_name(tmp_path, change, capsys
         tables.main(["--runs", str(tmp_path / "outputs"), str(tmp_path / "runs"),
                      "--out", str(tmp_path / "res")])
     assert not (tmp_path / "res").exists()
+
+
+def test_the_committed_traces_are_what_the_archive_gives(tmp_path):
+    """``results/traces.csv`` is generated (``make traces``), never typed: rebuilt from the
+    archive it is the same file."""
+    sys.path.insert(0, str(REPO / "scripts"))
+    try:
+        from run_traces import main
+    finally:
+        sys.path.pop(0)
+    runs = sorted(str(p) for p in (REPO / "results" / "runs").glob("*/*/seed=*"))
+    main([*runs, "--out", str(tmp_path / "traces.csv")])
+    assert (tmp_path / "traces.csv").read_text() == (REPO / "results" / "traces.csv").read_text()

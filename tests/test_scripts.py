@@ -2,6 +2,7 @@ import runpy
 import sys
 
 import numpy as np
+import pandas as pd
 import pytest
 
 import envs
@@ -67,6 +68,14 @@ def test_run_traces_splits_training_by_the_budget_and_finds_the_peak(tmp_path, c
     assert row.perf_1 == 0.5 and row.perf_2 == 0.5
     assert row.target_episodes == 2 and row.first_target_step == 60
     assert "friction/seed=0" in capsys.readouterr().out
+    # --out: one CSV row per run, its domain, method and seed first
+    (tmp_path / "gridworld" / "friction_sampling").mkdir(parents=True)
+    run = run.rename(tmp_path / "gridworld" / "friction_sampling" / "seed=3")
+    main([str(run), "--parts", "2", "--out", str(tmp_path / "traces.csv")])
+    table = pd.read_csv(tmp_path / "traces.csv")
+    assert list(table.columns[:4]) == ["domain", "method", "seed", "peak"]
+    assert (table.domain[0], table.method[0], table.seed[0], table.c_2[0]) == (
+        "gridworld", "friction_sampling", 3, 1.0)
 
 
 @pytest.mark.parametrize("domain", DOMAINS)
