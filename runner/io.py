@@ -4,6 +4,7 @@ JSON written by rename."""
 from __future__ import annotations
 
 import csv
+import hashlib
 import io
 import json
 import os
@@ -14,6 +15,11 @@ from datetime import datetime, timezone
 from importlib import metadata
 from pathlib import Path
 
+# the code a run trains with: what `code_hash` digests (configuration is the identity's)
+TRAINING_CODE = ("curriculum", "envs", "runner", "baselines", "train.py")
+# the instruction sets whose kernels torch and numpy pick between (reproducibility across machines)
+CPU_FLAGS = ("sse4_2", "avx", "avx2", "fma", "f16c", "avx512f", "avx512bw", "avx512vl",
+             "avx512_vnni", "avx512_bf16", "amx_tile", "amx_bf16", "amx_int8")
 PACKAGES = ("numpy", "scipy", "torch", "stable-baselines3", "gymnasium", "gymnasium-robotics",
             "mujoco", "dm-control", "hydra-core", "omegaconf", "pandas")
 
@@ -94,6 +100,40 @@ def now() -> str:
     return datetime.now(timezone.utc).isoformat(timespec="seconds")
 
 
+def code_hash(repo: Path) -> str:
+    """sha256 (16 hex) of the training code's Python files, by path and content: two runs
+    with the same hash and identity ran the same program on the same values."""
+    h = hashlib.sha256()
+    for top in TRAINING_CODE:
+        root = repo / top
+        for f in sorted(root.rglob("*.py")) if root.is_dir() else [root]:
+            h.update(f.relative_to(repo).as_posix().encode() + b"\0")
+            h.update(f.read_bytes() + b"\0")
+    return h.hexdigest()[:16]
+
+
+def machine() -> dict:
+    """What picks a machine's numerical kernels: the CPU, its instruction sets, torch's
+    dispatch level and its deterministic-algorithms switch (its threads: the config's
+    torch_threads)."""
+    info = {"cpu": platform.processor() or None, "cpu_flags": None}
+    try:
+        lines = Path("/proc/cpuinfo").read_text().splitlines()
+    except OSError:
+        lines = []
+    fields = dict(line.split(":", 1) for line in lines if ":" in line)
+    fields = {k.strip(): v.strip() for k, v in fields.items()}
+    if fields:
+        info["cpu"] = fields.get("model name", info["cpu"])
+        have = set(fields.get("flags", "").split())
+        info["cpu_flags"] = [f for f in CPU_FLAGS if f in have]
+    import torch
+    info["torch"] = {"cpu_capability": torch.backends.cpu.get_cpu_capability(),
+                     "mkldnn": torch.backends.mkldnn.is_available(),
+                     "deterministic": torch.are_deterministic_algorithms_enabled()}
+    return info
+
+
 def run_meta(repo: Path) -> dict:
     versions = {}
     for p in PACKAGES:
@@ -105,6 +145,8 @@ def run_meta(repo: Path) -> dict:
     return {
         "git_commit": _git("rev-parse", "HEAD", cwd=repo),
         "git_dirty": bool(status) if status is not None else None,
+        "code_hash": code_hash(repo),
+        "machine": machine(),
         "versions": versions,
         "python": platform.python_version(),
         "host": socket.gethostname(),

@@ -4,10 +4,18 @@
     python train.py -m +experiment=calibrate_budget domain=<d> hydra/launcher=joblib hydra.launcher.n_jobs=2
     python scripts/calibrate_budget.py calibration/<d>/uniform
 
-quick = 2 x the first env step at which Uniform's mean evaluation (over its seeds)
-reaches 90% of its own final level (the mean of its last 3 evaluations), rounded up to
-a multiple of ``--round`` steps; the run length (the cap) where Uniform's final level is
-not above its first evaluation (nothing it learned lasted)."""
+The calibration runs train to the domain's ``calibration.cap``. The calibration's length
+is the shortest of ``calibration.steps``, twice that, four times ..., and the cap, at
+which Uniform's evaluations have plateaued (``plateau``); a prefix of a longer Uniform
+run is the shorter run, since nothing Uniform or PPO does depends on the run's length.
+On that length, quick = 2 x the first env step at which Uniform's mean evaluation (over
+its seeds) reaches 90% of its own final level (the mean of its last 3 evaluations),
+rounded up to a multiple of ``--round`` steps; the length itself where Uniform's final
+level is not above its first evaluation (nothing it learned lasted). A calibration that
+never plateaus gives its budget at the cap, and says so.
+
+Calibrations whose training code (meta.json's ``code_hash``) is not today's are refused:
+``--any-code`` reports on them without setting a budget."""
 
 from __future__ import annotations
 
@@ -16,11 +24,43 @@ import math
 import sys
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
+from scipy import stats
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from analysis.stats import curves  # noqa: E402
-from runner.folder import run_folders  # noqa: E402
+from runner.folder import REPO, run_folders  # noqa: E402
+from runner.io import code_hash, read_json  # noqa: E402
+
+TAIL = 1 / 3     # the plateau test's window: the last third of the calibration's steps
+RISE = 0.10      # plateaued: the rise over that window, at its 95% upper bound, is at most
+                 # this share of the final level
+
+
+def plateau(table: pd.DataFrame, tail: float = TAIL, rise: float = RISE) -> dict:
+    """Whether Uniform has stopped rising: the slope of its evaluations over the last
+    ``tail`` of the steps, fitted within seeds (each seed's points less their own mean, so
+    one seed's higher level is not a slope) on every seed's evaluations, and the window's
+    rise at the slope's one-sided 95% upper bound (t, n - seeds - 1 degrees of freedom)
+    held against ``rise`` x the final level. Noise widens the bound, so a noisy curve does
+    not pass by chance, and a window of many evaluations keeps one evaluation from
+    deciding it. ``table``: step x seed evaluations (``analysis.stats.curves``)."""
+    steps = table.index.to_numpy(dtype=float)
+    window = table[steps >= steps[0] + (1 - tail) * (steps[-1] - steps[0])]
+    x = window.index.to_numpy(dtype=float)[:, None] - window.index.to_numpy(dtype=float).mean()
+    y = window.to_numpy(dtype=float)
+    y = y - y.mean(axis=0)
+    x = np.broadcast_to(x, y.shape)
+    slope = float((x * y).sum() / (x * x).sum())
+    dof = y.size - y.shape[1] - 1
+    resid = y - slope * x
+    se = math.sqrt(float((resid ** 2).sum()) / max(dof, 1) / float((x * x).sum()))
+    span = float(window.index[-1] - window.index[0])
+    upper = (slope + stats.t.ppf(0.95, max(dof, 1)) * se) * span
+    final = float(table.mean(axis=1).iloc[-3:].mean())
+    return {"slope": slope, "rise": slope * span, "rise_upper": upper, "final": final,
+            "points": int(y.size), "passed": upper <= rise * abs(final)}
 
 
 def budget(mean: pd.Series, cap: int, factor: float = 2.0, share: float = 0.9,
@@ -30,41 +70,87 @@ def budget(mean: pd.Series, cap: int, factor: float = 2.0, share: float = 0.9,
     first = float(mean.iloc[0])
     if not final > first:
         return {"final": final, "first": first, "reached": None, "quick": cap,
-                "why": "Uniform's final level is not above its first evaluation: the cap"}
+                "why": "Uniform's final level is not above its first evaluation: the length"}
     reached = int(mean.index[(mean >= share * final).to_numpy().argmax()])
     quick = int(math.ceil(factor * reached / round_to) * round_to)
     why = f"{factor:g} x the first step at {share:.0%} of the final level"
     if quick > cap:
-        why += f" ({quick:,}) is past the calibration's length: the cap"
+        why += f" ({quick:,}) is past the calibration's length: the length"
     return {"final": final, "first": first, "reached": reached, "quick": min(quick, cap),
             "why": why}
+
+
+def lengths(first: int, cap: int) -> list[int]:
+    """first, 2 first, 4 first, ... below the cap, then the cap."""
+    out = []
+    while first < cap:
+        out.append(first)
+        first *= 2
+    return [*out, cap]
+
+
+def calibrate(table: pd.DataFrame, first: int, cap: int, round_to: int = 50_000) -> dict:
+    """The shortest length that plateaus (or the cap), and the rule's budget on it."""
+    for n in lengths(first, cap):
+        test = plateau(table[table.index <= n])
+        if test["passed"]:
+            break
+    res = budget(table[table.index <= n].mean(axis=1), cap=n, round_to=round_to)
+    res.update(length=n, plateau=test)
+    if not test["passed"]:
+        res["why"] += "; no plateau by the cap: a budget from a failed calibration"
+    return res
+
+
+def load(folder: Path, any_code: bool) -> tuple[pd.DataFrame, dict]:
+    """The finished calibration runs' evaluations (step x seed) and their shared config."""
+    frames, configs, today = [], [], code_hash(REPO)
+    for run in run_folders(folder, "seed=*"):
+        meta = read_json(run / "meta.json")
+        if meta.get("status") != "finished":
+            print(f"skipped {run}: not finished", file=sys.stderr)
+            continue
+        if meta.get("code_hash") != today and not any_code:
+            sys.exit(f"{run} trained with other code (code_hash {meta.get('code_hash')}, today "
+                     f"{today}): rerun the calibration, or report on it with --any-code")
+        frames.append(pd.read_csv(run / "eval.csv").assign(seed=run.name))
+        configs.append(meta)
+    if not frames:
+        sys.exit(f"no finished calibration run under {folder}")
+    return curves(pd.concat(frames)), configs[0]
 
 
 def main(argv=None) -> dict:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("folder", type=Path, help="calibration/<domain>/uniform")
+    ap.add_argument("--first", type=int, help="the first length tested (default: the domain's "
+                    "calibration.steps, read from the runs' config.yaml)")
     ap.add_argument("--round", type=int, default=50_000, dest="round_to")
+    ap.add_argument("--any-code", action="store_true",
+                    help="report on runs of other training code (sets no budget)")
     args = ap.parse_args(argv)
-    frames, caps = [], []
-    for run in run_folders(args.folder, "seed=*"):
-        meta = pd.read_json(run / "meta.json", typ="series")
-        if meta.get("status") != "finished":
-            print(f"skipped {run}: not finished", file=sys.stderr)
-            continue
-        frames.append(pd.read_csv(run / "eval.csv").assign(seed=run.name))
-        caps.append(int(meta["total_steps"]))
-    if not frames:
-        sys.exit(f"no finished calibration run under {args.folder}")
-    df = pd.concat(frames)
-    mean = curves(df).mean(axis=1)
-    res = budget(mean, cap=max(caps), round_to=args.round_to)
-    print(f"{args.folder}: {len(frames)} seeds ({', '.join(f.seed.iloc[0] for f in frames)}), "
-          f"{max(caps):,} steps each")
+    table, meta = load(args.folder, args.any_code)
+    cap = int(table.index[-1])
+    first = args.first
+    if first is None:
+        from omegaconf import OmegaConf
+        config = run_folders(args.folder, "seed=*")[0] / "config.yaml"
+        first = (int(OmegaConf.load(config).domain.calibration.steps) if config.exists()
+                 else cap)
+    res = calibrate(table, first=first, cap=cap, round_to=args.round_to)
+    mean, test = table.mean(axis=1), res["plateau"]
+    print(f"{args.folder}: {table.shape[1]} seeds ({', '.join(table.columns)}), to {cap:,} "
+          f"steps, code {meta.get('code_hash')}, commit {meta.get('git_commit')}")
+    print(f"  lengths tested {', '.join(f'{n:,}' for n in lengths(first, cap))}: "
+          f"{res['length']:,} {'plateaus' if test['passed'] else 'does not plateau'} "
+          f"(rise over its last third {test['rise']:+.3f}, 95% upper {test['rise_upper']:+.3f}, "
+          f"against {RISE:.0%} of the final level {test['final']:.3f}; {test['points']} evaluations)")
     print(f"  mean evaluation: first {res['first']:.3f}, final level {res['final']:.3f} "
           f"(mean of the last 3), peak {mean.max():.3f} at {int(mean.idxmax()):,}")
     if res["reached"] is not None:
         print(f"  90% of the final level first reached at {res['reached']:,} steps")
-    print(f"quick budget: {res['quick']:,} ({res['why']})")
+    verdict = "(other code: no budget)" if meta.get("code_hash") != code_hash(REPO) else ""
+    print(f"quick budget: {res['quick']:,} ({res['why']}) {verdict}".rstrip())
     return res
 
 

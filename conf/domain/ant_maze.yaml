@@ -23,8 +23,10 @@ workers: 8
 friction:
   min_interval: 5
 calibration:                  # Uniform's long runs that set budgets.quick (conf/experiment/calibrate_budget.yaml)
-  steps: 4000000
-  eval_every: 100000
+  steps: 4000000               # the first length tested (then 8M, then the cap)
+  cap: 12000000                # trained to (one seed, ~2.5 h here)
+  eval_every: 200000
+  episodes: 30                 # so that one evaluation's noise (10 episodes: +-0.15) decides nothing
 budgets:                      # total env steps per run, by budget (conf/budget/)
   smoke: 4096
   quick: 3850000              # the calibration rule (docs/design.md, "Budgets"): Uniform

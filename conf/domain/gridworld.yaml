@@ -20,7 +20,8 @@ workers: 4                    # the paper's grid world used 4 workers
 friction:
   min_interval: 20            # episodes; chosen (the paper gives none)
 calibration:                  # Uniform's long runs that set budgets.quick (conf/experiment/calibrate_budget.yaml)
-  steps: 1000000
+  steps: 500000                 # the first length tested (then 1M, then the cap)
+  cap: 2000000                  # trained to: 4 x the length from which Uniform (seed 4321) succeeds
   eval_every: 10000
 budgets:                      # total env steps per run, by budget (conf/budget/)
   smoke: 2048

@@ -29,6 +29,7 @@ friction:
   min_interval: 20
 calibration:                  # Uniform's long runs that set budgets.quick (conf/experiment/calibrate_budget.yaml)
   steps: 1000000
+  cap: 1000000                   # trained to; the first length tested is steps
   eval_every: 20000
 budgets:
   smoke: 1024

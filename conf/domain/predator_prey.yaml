@@ -33,6 +33,7 @@ friction:
   min_interval: 10
 calibration:                  # Uniform's long runs that set budgets.quick (conf/experiment/calibrate_budget.yaml)
   steps: 2000000
+  cap: 2000000                   # trained to; the first length tested is steps
   eval_every: 50000
 budgets:                      # total env steps per run, by budget (conf/budget/)
   smoke: 4096

@@ -4,11 +4,13 @@
 # outputs/, so the tables never read them):
 #   python train.py -m +experiment=calibrate_budget domain=gridworld hydra/launcher=joblib hydra.launcher.n_jobs=2
 #   python scripts/calibrate_budget.py calibration/gridworld/uniform
-# The ant: one seed (seed=100), capped as its domain file says.
+# Each run trains to the domain's calibration.cap; the script finds the shortest length
+# (calibration.steps, doubled, ..., the cap) at which Uniform plateaus. The ant: one seed.
 defaults:
   - override /method: uniform
-total_steps: ${domain.calibration.steps}
+total_steps: ${domain.calibration.cap}
 eval_every: ${domain.calibration.eval_every}
+eval_episodes: ${oc.select:domain.calibration.episodes,${domain.eval.episodes}}
 hydra:
   sweep:
     dir: calibration
