@@ -22,6 +22,7 @@ import pandas as pd
 from omegaconf import OmegaConf
 
 import runner.methods  # noqa: F401 - each method declares the domain blocks it trains with
+from analysis.layout import BEST_SCORE
 from runner.folder import is_replaced
 from runner.identity import differences
 
@@ -37,6 +38,9 @@ RUN_COLUMNS = ["budget", "env_steps", "search_steps", "threshold"]
 DISPLAY_COLUMNS = ["domain_label", "unit", "order", "metric_name", "label"]
 ALL_COLUMNS = COLUMNS + RUN_COLUMNS + DISPLAY_COLUMNS
 CONF = Path(__file__).resolve().parents[1] / "conf"
+# the run folders an HTS-CR run holds: its scores' sub-runs, its final run and the final
+# run an older layout kept in the run's own folder (runner.hts_cr)
+HTS_CR_PARTS = ("search", "final", "final.fixed")
 
 
 @dataclass
@@ -47,13 +51,13 @@ class Skipped:
 
 def find_runs(root: Path) -> list[Path]:
     """Folders holding a run: a ``meta.json`` or ``config.yaml`` or ``eval.csv``. HTS-CR's
-    scoring sub-runs (``search/`` under an HTS-CR run) are internal and not listed, nor
+    sub-runs (:data:`HTS_CR_PARTS` under an HTS-CR run) are its own and not listed, nor
     are folders that ``replace=true`` moved aside (``<name>.replaced-<time>``)."""
     found = []
     for dirpath, dirnames, filenames in os.walk(root):
         here = Path(dirpath)
-        if "hts_cr_search.csv" in filenames and "search" in dirnames:
-            dirnames.remove("search")
+        if "hts_cr_search.csv" in filenames:
+            dirnames[:] = [d for d in dirnames if d not in HTS_CR_PARTS]
         dirnames[:] = [d for d in dirnames
                        if d not in ("ckpt", ".hydra", ".submitit") and not is_replaced(d)]
         if {"meta.json", "config.yaml", "eval.csv"} & set(filenames):
@@ -73,11 +77,35 @@ def _read_complete_csv(path: Path) -> pd.DataFrame:
     return df
 
 
+def eval_path(run: Path) -> Path:
+    """A run's evaluation log: an HTS-CR run's is its final run's (``final/``, or its own
+    folder in the older layout)."""
+    final = Path(run) / "final" / "eval.csv"
+    return final if final.exists() else Path(run) / "eval.csv"
+
+
+def best_score_rows(run: Path, frame: pd.DataFrame) -> pd.DataFrame:
+    """An HTS-CR run's search as one row: the best curriculum's score (the mean final
+    target evaluation of its runs), at the search's env steps when it was scored."""
+    log = pd.read_csv(Path(run) / "hts_cr_search.csv")
+    if log.empty or not {"curriculum", "score", "best_curriculum"} <= set(log.columns):
+        raise ValueError("hts_cr_search.csv holds no scored curriculum")
+    best = log[log.curriculum == log.best_curriculum.iloc[-1]].iloc[0]
+    row = frame.iloc[:1].copy()
+    row["method"] = row.method + BEST_SCORE
+    row["label"] = row.label + " (best score)"
+    row["step"], row["metric"] = int(best.env_steps), float(best.score)
+    return row
+
+
 def load_run(path: Path) -> pd.DataFrame:
-    """The run's evaluations as tidy rows; raises ValueError saying what is wrong."""
-    for name in ("meta.json", "config.yaml", "eval.csv"):
+    """The run's evaluations as tidy rows (an HTS-CR run's final run, and its best score,
+    :func:`best_score_rows`); raises ValueError saying what is wrong."""
+    for name in ("meta.json", "config.yaml"):
         if not (path / name).exists():
             raise ValueError(f"{name} is missing")
+    if not eval_path(path).exists():
+        raise ValueError("eval.csv is missing")
     try:
         meta = json.loads((path / "meta.json").read_text())
     except json.JSONDecodeError:
@@ -85,13 +113,14 @@ def load_run(path: Path) -> pd.DataFrame:
     if meta.get("status") != "finished":
         raise ValueError(f"not finished (status {meta.get('status')!r})")
     cfg = OmegaConf.load(path / "config.yaml")
-    ev = _read_complete_csv(path / "eval.csv")
+    ev = _read_complete_csv(eval_path(path))
     search = 0
-    if (path / "hts_cr_search.csv").exists():
+    hts_cr = (path / "hts_cr_search.csv").exists()
+    if hts_cr:
         log = pd.read_csv(path / "hts_cr_search.csv")
         search = int(log.env_steps.max()) if len(log) else 0
     display = run_display(cfg)
-    return pd.DataFrame({
+    frame = pd.DataFrame({
         **display,
         "domain": cfg.domain.name, "method": cfg.method, "baseline": cfg.baseline.name,
         "progression": cfg.progression.name,
@@ -104,6 +133,8 @@ def load_run(path: Path) -> pd.DataFrame:
         "threshold": repo_config("domain", str(cfg.domain.name)).get("eval", {}).get(
             "threshold", OmegaConf.select(cfg, "domain.eval.threshold", default=math.nan)),
     })[ALL_COLUMNS]
+    return pd.concat([frame, best_score_rows(path, frame)], ignore_index=True) if hts_cr \
+        else frame
 
 
 def repo_config(group: str, name: str) -> dict:
@@ -205,7 +236,7 @@ def difference(a: Path, b: Path) -> str | None:
                                                    resolve=True) for p in (a, b)))
     if changed:
         return "config.yaml (" + "; ".join(changed[:3]) + ")"
-    if (a / "eval.csv").read_bytes() != (b / "eval.csv").read_bytes():
+    if eval_path(a).read_bytes() != eval_path(b).read_bytes():
         return "eval.csv"
     return None
 
@@ -298,11 +329,13 @@ def twin(path: Path, under: Path, to: Path) -> Path | None:
 
 def run_file(run: Path, name: str) -> Path | None:
     """A run's file ``name``, or its archived ``name.gz`` (thinned, ``make archive``):
-    in the folder ``run``, else, for a folder under ``outputs/``, in its archive copy
+    in the folder ``run`` (an HTS-CR run: its final run's folder first), else, for a folder under ``outputs/``, in its archive copy
     under ``results/runs/``; None when neither has it."""
     run = Path(run)
     places = [run, twin(run, *DEFAULT_SOURCES)]
-    for place in filter(None, places):
+    # an HTS-CR run's logs are its final run's
+    places = [q for place in filter(None, places) for q in (place / "final", place)]
+    for place in places:
         for found in (place / name, place / f"{name}.gz"):
             if found.exists():
                 return found

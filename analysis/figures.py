@@ -1,5 +1,5 @@
 """The paper's figures: learning curves per table (one panel per domain, mean and 95%
-band per method over seeds, HTS-CR's final run dashed and its final level dotted;
+band per method over seeds, HTS-CR's final run dashed and its best score dotted;
 Figure 4 and Appendix B), Figure 2 (progressions) and Figure 5 (the three noise kinds)
 from synthetic inputs.
 
@@ -19,7 +19,7 @@ import numpy as np  # noqa: E402
 
 from analysis.collect import (CONF, add_runs_argument, default_sources,  # noqa: E402
                               load_for_cli, repo_config)
-from analysis.layout import TABLES  # noqa: E402
+from analysis.layout import BEST_SCORE, TABLES  # noqa: E402
 from analysis.stats import curves, final_performance, mean_ci  # noqa: E402
 from analysis.tables import domain_info, resolve, scale_of  # noqa: E402
 from curriculum.noise import make_noise  # noqa: E402
@@ -49,17 +49,19 @@ def learning_curves(df, name: str, spec: dict, out: Path) -> list[Path]:
             sub = df[(df.domain == domain) & (df.method == method)]
             if sub.empty:
                 continue
-            table = curves(sub) * k
             color = f"C{i}"
-            # HTS-CR: its final run's curve, dashed, and the level the table reports
-            # (its final performance, as the paper's dashed line) dotted across
-            hts = method == "hts_cr"
+            if method.endswith(BEST_SCORE):
+                # HTS-CR's best score, a level (the paper's dashed line), dotted across
+                level, _, n, _ = final_performance(sub)
+                ax.axhline(level * k, color=color, ls=":", lw=1, label=f"{label} ({n})")
+                continue
+            table = curves(sub) * k
+            # HTS-CR's final run, dashed
+            hts = bool((sub.baseline == "hts_cr").all())
             stats = np.array([mean_ci(row.to_numpy()) for _, row in table.iterrows()])
             mean, hw = stats[:, 0], np.nan_to_num(stats[:, 1])
             ax.plot(table.index, mean, color=color, ls="--" if hts else "-",
-                    label=f"{label}{' run' if hts else ''} ({table.shape[1]})")
-            if hts:
-                ax.axhline(final_performance(sub)[0] * k, color=color, ls=":", lw=1)
+                    label=f"{label} ({table.shape[1]})")
             lo, hi = mean - hw, mean + hw
             if k == 100:  # a rate: the band stays within 0-100%
                 lo, hi = np.clip(lo, 0, 100), np.clip(hi, 0, 100)

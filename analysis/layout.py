@@ -11,6 +11,17 @@ import pandas as pd
 
 from analysis.paper_values import DOMAINS
 
+# An HTS-CR method's runs give two rows: its final run (the method's name) and its
+# search's best score, the level HTS-CR reports of itself (the name and this suffix; a
+# row derived from the method's runs, never swept of its own)
+BEST_SCORE = "_best_score"
+
+
+def runs_of(row: str) -> str:
+    """The method whose runs a table row reads (a best-score row: its HTS-CR method's)."""
+    return row[:-len(BEST_SCORE)] if row.endswith(BEST_SCORE) else row
+
+
 # The paper's four tables: their rows (named methods; a label of None takes the method's
 # title from the config files), the paper's domains, and the seeds per domain where not
 # SEEDS (a domain name, or (method, domain), as the key). A row that an earlier table
@@ -22,7 +33,8 @@ TABLES = {
         "title": "Comparison with the state of the art (paper Table 5), plus two teachers "
                  "(ALP-GMM, SPDL), Uniform and target only",
         "rows": [("friction_sampling", None), ("exponential", None),
-                 ("hts_cr", "HTS-CR (final)"), ("rcg", None), ("alp_gmm", None), ("spdl", None),
+                 ("hts_cr_best_score", "HTS-CR (best score)"), ("hts_cr", "HTS-CR (final run)"),
+                 ("rcg", None), ("alp_gmm", None), ("spdl", None),
                  ("uniform", None), ("target", None)],
         "domains": DOMAINS, "groups": None, "open": True,
         # HTS-CR's search and final run cost 10 runs: 3 seeds where that is over 3 hours
@@ -60,15 +72,17 @@ SEEDS = 5  # a cell's seeds where a table's "seeds" does not say otherwise
 def seeds(table: str, method: str, domain: str) -> int:
     """How many seeds (0 .. n-1) ``table`` runs ``method`` on ``domain`` with."""
     given = TABLES[table].get("seeds") or {}
-    return int(given.get((method, domain), given.get(domain, SEEDS)))
+    return int(given.get((runs_of(method), domain), given.get(domain, SEEDS)))
 
 
 def swept(table: str) -> list[str]:
     """The methods whose runs ``table`` sweeps: its rows that no earlier table lists
-    (those are the earlier table's runs, reused)."""
+    (those are the earlier table's runs, reused), each once (a best-score row is its
+    HTS-CR method's runs)."""
     names = list(TABLES)
-    earlier = {m for t in names[:names.index(table)] for m, _ in TABLES[t]["rows"]}
-    return [m for m, _ in TABLES[table]["rows"] if m not in earlier]
+    earlier = {runs_of(m) for t in names[:names.index(table)] for m, _ in TABLES[t]["rows"]}
+    own = dict.fromkeys(runs_of(m) for m, _ in TABLES[table]["rows"])
+    return [m for m in own if m not in earlier]
 
 
 def unlisted(methods) -> list:
@@ -82,6 +96,10 @@ def comparison_runs(df: pd.DataFrame) -> pd.DataFrame:
     """The runs of the comparison table's methods (the paper's, the teachers, and any
     method no table lists, as the open comparison table takes them): what is aggregated
     across domains. The ablations' variants of friction (its formulations, one worker,
-    noise) are not methods of the comparison."""
+    noise) are not methods of the comparison, and an HTS-CR method's final run gives way
+    to its best score."""
     comparison = {m for m, _ in TABLES["sota"]["rows"]}
-    return df[df.method.isin(comparison) | df.method.isin(unlisted(df.method))]
+    kept = df[df.method.isin(comparison) | df.method.isin(unlisted(df.method))]
+    # an HTS-CR method counts by its best score, the level it reports of itself
+    reported = {runs_of(m) for m in kept.method if m.endswith(BEST_SCORE)}
+    return kept[~kept.method.isin(reported)]

@@ -16,7 +16,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from analysis.layout import SEEDS, TABLES, seeds, swept
+from analysis.layout import SEEDS, TABLES, runs_of, seeds, swept
 
 TABLE_BUDGET = "quick"  # the budget the tables are run at
 REPO = Path(__file__).resolve().parents[1]
@@ -42,7 +42,8 @@ def sweep_lines(table: str) -> list[str]:
 
 def plan_text(table: str) -> str:
     spec = TABLES[table]
-    reused = [m for m, _ in spec["rows"] if m not in swept(table)]
+    reused = [m for m in dict.fromkeys(runs_of(m) for m, _ in spec["rows"])
+              if m not in swept(table)]
     head = [f"# {spec['title']}",
             "# Written by `python -m analysis.plans` from analysis/layout.py (edit that).",
             f"# Each line is one sweep: python train.py -m <line> {RUN}"]
@@ -64,7 +65,7 @@ def experiment_text(table: str) -> str:
         "  sweeper:",
         "    params:",
         f"      domain: {','.join(spec['domains'])}",
-        f"      method: {','.join(m for m, _ in spec['rows'])}",
+        f"      method: {','.join(dict.fromkeys(runs_of(m) for m, _ in spec['rows']))}",
         f"      seed: range(0,{SEEDS})", ""])
 
 

@@ -26,7 +26,7 @@ replace: false                  # a run folder holding another config: stop (fal
                                 # aside to <folder>.replaced-<time> and train afresh (true)
 # the run's folder name, derived from what it trains (a named method's is its name; a
 # budget's folder_suffix joins it): reporting, not identity
-method: ${method:${progression.label},${baseline.name},${noise.kind},${workers},${domain.workers},${budget.folder_suffix}}
+method: ${method:${progression.label},${oc.select:baseline.label,${baseline.name}},${noise.kind},${workers},${domain.workers},${budget.folder_suffix}}
 out_dir: outputs/${domain.name}/${method}/seed=${seed}
 
 hydra:

@@ -69,21 +69,26 @@ def held(out: Path):
         yield
 
 
-def run_in_folder(cfg: DictConfig, out: Path, train: Train, quiet: bool = False) -> float:
+def run_in_folder(cfg: DictConfig, out: Path, train: Train, quiet: bool = False,
+                  pending: Callable[[DictConfig, Path], str | None] | None = None) -> float:
     """``train`` in ``out`` with the folder's lifecycle, holding the folder (:func:`held`)
     throughout; the final metric. A finished run is not trained again: its recorded
-    metric is returned."""
+    metric is returned, unless ``pending(cfg, out)`` says why it must be entered again
+    (a method made of run folders of its own, each of which skips or resumes itself)."""
     out = Path(out)
     with held(out):
-        return _run_held(cfg, out, train, quiet)
+        return _run_held(cfg, out, train, quiet, pending)
 
 
-def _run_held(cfg: DictConfig, out: Path, train: Train, quiet: bool) -> float:
+def _run_held(cfg: DictConfig, out: Path, train: Train, quiet: bool, pending=None) -> float:
     check_same_run(cfg, out)
     out.mkdir(parents=True, exist_ok=True)
     meta_path = out / "meta.json"
     meta = read_json(meta_path) if meta_path.exists() else {}
-    if meta.get("status") == "finished":
+    why = pending(cfg, out) if pending and meta.get("status") == "finished" else None
+    if why:
+        print(f"{out}: finished, but {why}: entering it again", file=sys.stderr)
+    elif meta.get("status") == "finished":
         if not quiet:
             print(f"{out}: finished already (final {cfg.domain.eval.metric} "
                   f"{meta.get('final_metric')}); skipped")

@@ -5,18 +5,23 @@ and its arithmetic; ``python -m runner.hts_cr_plan`` prints what a budget buys, 
 same :class:`Split` as the search.
 
 Everything counts against ``budget_multiplier * T`` (T = ``total_steps``, one run of the
-other methods): the scores, and the final run of the best curriculum, which spends T in
-all (its sources included, so its target phase starts later) and is evaluated from step
-0 on the same grid as every other method.
+other methods; times ``score_scale`` for the search, whose scores that scales): the
+scores, and the final run of the best curriculum, which spends T in all, its sources
+included, and is evaluated from step 0 on the same grid as every other method. With
+``final_phases: scored`` (the default) the final run gives its sources and its target the
+proportions a score gave them, scaled to T; with ``fixed`` (the runs before it) each
+source the score's s T and the target the rest.
 
 A score is ``(mean final evaluation, mean training performance on the target)`` over
 ``runs_per_evaluation`` sub-runs: the second item only breaks ties between equal
 evaluations (short scores tie often); still-equal scores go to the curriculum scored
 first (pairs in enumeration order, shorter curricula before longer).
 
-Resume: every sub-run is a run folder of its own under ``search/``; a finished one is
-skipped with its stored result and an interrupted one resumes, so a killed search
-replays its scored curricula for free and continues from the next one."""
+Layout and resume: every sub-run is a run folder of its own under ``search/``, and so is
+the final run, ``final/``; a finished one is skipped with its stored result and an
+interrupted one resumes, so a killed search replays its scored curricula for free and
+continues from the next one, and a final run of other phases is retrained alone
+(:func:`pending`), the search's scores untouched."""
 
 from __future__ import annotations
 
@@ -33,9 +38,14 @@ from omegaconf import DictConfig, OmegaConf
 from baselines.hts_cr import BudgetSpent, search
 from runner.config import eval_interval, rollout_steps, validate
 from runner.folder import record_wall, run_in_folder
-from runner.io import CsvLog
+from runner.identity import differences
+from runner.io import CsvLog, read_json
 from runner.ppo import train_ppo
 
+FINAL = "final"           # the final run's folder, inside the HTS-CR run's
+# what the final run left in the HTS-CR run's own folder before it had one (moved into
+# final.fixed/ when a final run of today's phases replaces it)
+LEGACY_FINAL = ("eval.csv", "curriculum.csv", "model.zip", "ckpt")
 FIELDS = ["evaluation", "curriculum", "score", "tiebreak", "env_steps", "best_so_far",
           "best_curriculum"]
 
@@ -45,20 +55,39 @@ class Split:
     """HTS-CR's step accounting for one config (the search and the planner share it)."""
 
     total: int           # T
-    source_steps: int    # per source task in a curriculum
+    source_steps: int    # per source task in a curriculum, in a score's sub-run
     target_steps: int    # on the target, after the sources, in a score's sub-run
     runs: int            # sub-runs per score
     rollout: int         # PPO trains in whole rollouts of n_steps x workers env steps
-    budget: int          # budget_multiplier x T: the search and the final run together
+    budget: int          # the search and the final run together: budget_multiplier x T,
+                         # the search's share times score_scale
+    final_phases: str = "scored"   # the final run's phases: scored | fixed
 
     @classmethod
     def from_config(cls, cfg: DictConfig) -> "Split":
         b, total = cfg.baseline, int(cfg.total_steps)
-        return cls(total=total, source_steps=max(1, int(b.source_fraction * total)),
-                   target_steps=max(1, int(b.target_fraction * total)),
+        k = float(b.get("score_scale", 1))
+        final = math.ceil(total / rollout_steps(cfg)) * rollout_steps(cfg)
+        return cls(total=total, source_steps=max(1, int(k * b.source_fraction * total)),
+                   target_steps=max(1, int(k * b.target_fraction * total)),
                    runs=int(b.runs_per_evaluation),
                    rollout=rollout_steps(cfg),
-                   budget=int(float(b.budget_multiplier) * total))
+                   budget=final + int(k * (float(b.budget_multiplier) * total - final)),
+                   final_phases=str(b.get("final_phases", "scored")))
+
+    def final_split(self, length: int) -> tuple[int, int]:
+        """``(steps per source, steps on the target)`` of the final run of a curriculum of
+        ``length`` sources, T in all: scored, each source s / (L s + g) of T and the
+        target the rest (g / (L s + g)), the proportions of a score; fixed, each source
+        the score's own s T."""
+        if self.final_phases == "fixed":
+            source = self.source_steps
+        elif self.final_phases == "scored":
+            source = int(self.total * self.source_steps
+                         / (length * self.source_steps + self.target_steps))
+        else:
+            raise ValueError(f"baseline.final_phases={self.final_phases!r}: scored or fixed")
+        return source, self.total - length * source
 
     def _whole(self, steps: int) -> int:
         return math.ceil(steps / self.rollout) * self.rollout
@@ -150,6 +179,46 @@ def target_training_performance(run_dir: Path) -> float:
     return float(target.mean()) if len(target) else -math.inf
 
 
+def final_config(cfg: DictConfig, best) -> DictConfig:
+    """The final run of the best curriculum: T steps in all, evaluated as every other
+    method is."""
+    split = Split.from_config(cfg)
+    source, target = split.final_split(len(best))
+    return schedule_cfg(cfg, best, source, target, cfg.seed, eval_interval(cfg, split.total))
+
+
+def best_curriculum(out: Path):
+    """The search's choice, from its log (None before it scored anything)."""
+    log = pd.read_csv(Path(out) / "hts_cr_search.csv")
+    return tuple(float(c) for c in str(log.best_curriculum.iloc[-1]).split("-")) \
+        if len(log) else None
+
+
+def pending(cfg: DictConfig, out: Path) -> str | None:
+    """Why a finished HTS-CR run must be entered again (its search replays for free):
+    its final run is missing, unfinished, or of other phases than ``cfg`` gives it."""
+    final = Path(out) / FINAL
+    if not (Path(out) / "hts_cr_search.csv").exists():
+        return None
+    if not (final / "meta.json").exists() or read_json(final / "meta.json").get("status") != "finished":
+        return "its final run is not finished"
+    saved = OmegaConf.to_container(OmegaConf.load(final / "config.yaml"), resolve=True)
+    wanted = OmegaConf.to_container(final_config(cfg, best_curriculum(out)), resolve=True)
+    changed = differences(saved, wanted)
+    return f"its final run trained with other values ({changed[0]})" if changed else None
+
+
+def _set_aside_legacy(out: Path) -> None:
+    """A final run from before ``final/`` trained in the HTS-CR run's own folder: its
+    files go to ``final.fixed/``, so the run's curve is the new final run's alone."""
+    old = [out / name for name in LEGACY_FINAL if (out / name).exists()]
+    if old and not (out / FINAL).exists():
+        aside = out / f"{FINAL}.fixed"
+        aside.mkdir(exist_ok=True)
+        for path in old:
+            path.rename(aside / path.name)
+
+
 def run_hts_cr(cfg: DictConfig, out: Path) -> float:
     b = cfg.baseline
     split = Split.from_config(cfg)
@@ -190,9 +259,12 @@ def run_hts_cr(cfg: DictConfig, out: Path) -> float:
             f"HTS-CR: the search budget ({split.search_budget:,} steps, after the final "
             f"run's {split.final_cost:,}) cannot pay for one score ({split.runs} runs); "
             f"raise baseline.budget_multiplier or lower the fractions")
-    # The learning curve of the best curriculum: T steps in all, its sources first,
-    # evaluated as every other method is. Written into this run's own folder.
-    final = schedule_cfg(cfg, best, split.source_steps,
-                         split.total - len(best) * split.source_steps, cfg.seed,
-                         eval_interval(cfg, split.total))
-    return train_ppo(final, out)
+    # The learning curve of the best curriculum, a run folder of its own
+    _set_aside_legacy(out)
+    final = final_config(cfg, best)
+    final.progress_bar = cfg.get("progress_bar", True)
+    final.replace = True    # a final run of other phases: moved aside (final.replaced-<time>)
+    validate(final)
+    value = run_in_folder(final, out / FINAL, train_ppo, quiet=True)
+    record_wall(out)
+    return value

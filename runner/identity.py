@@ -21,7 +21,7 @@ from typing import Callable
 
 from omegaconf import OmegaConf
 
-SCHEMA = 2
+SCHEMA = 3
 
 
 def _v1_added_keys(c: dict) -> None:
@@ -46,9 +46,17 @@ def _v2_renames(c: dict) -> None:
         budgets["long"] = budgets.pop("paper")
 
 
+def _v3_hts_cr_final(c: dict) -> None:
+    """Schema 3: HTS-CR's final-run phases (the runs before: each source s T, the target
+    the rest) and the scale of its scores (1: the search's phases as they were)."""
+    if c.get("baseline", {}).get("name") == "hts_cr":
+        c["baseline"].setdefault("final_phases", "fixed")
+        c["baseline"].setdefault("score_scale", 1)
+
+
 # MIGRATIONS[k] turns a config of schema k into one of schema k + 1, in place; a config
 # without a ``schema`` key is schema 0 (every run made before identities existed)
-MIGRATIONS: list[Callable[[dict], None]] = [_v1_added_keys, _v2_renames]
+MIGRATIONS: list[Callable[[dict], None]] = [_v1_added_keys, _v2_renames, _v3_hts_cr_final]
 assert len(MIGRATIONS) == SCHEMA
 
 
@@ -77,15 +85,16 @@ DOMAIN_KEYS = ("name", "entry_point", "evaluate", "env", "mapping", "performance
 # the run's own keys it trains with (checkpoint_every, torch_threads, progress_bar and
 # replace change nothing it computes; a resumed run writes the same logs)
 RUN_KEYS = ("seed", "workers", "vec_env", "total_steps", "eval_episodes", "eval_from")
-# a progression's or baseline's keys that only name it
-NAMES = ("title", "label")
+# a progression's or baseline's keys that only name it, or that train a run of its own
+# folder, identified there by its own config (HTS-CR's final run, in final/: its phases)
+ASIDE = ("title", "label", "final_phases")
 # baseline name -> the domain's blocks that this method alone trains with, declared by
 # its registration (``runner.methods.register(..., reads=...)``: RCG's ``domain.rcg``)
 DOMAIN_READS: dict[str, tuple[str, ...]] = {}
 
 
 def _named(node) -> dict:
-    return {k: v for k, v in (node or {}).items() if k not in NAMES}
+    return {k: v for k, v in (node or {}).items() if k not in ASIDE}
 
 
 def training_view(config: dict) -> dict:

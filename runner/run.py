@@ -37,4 +37,5 @@ def run(cfg: DictConfig, out_dir: Path, quiet: bool = False) -> float:
     """Train one run into ``out_dir`` (or resume it, or skip it when finished); returns
     the final evaluation metric."""
     validate(cfg)
-    return run_in_folder(cfg, Path(out_dir), method_for(cfg).train, quiet)
+    method = method_for(cfg)
+    return run_in_folder(cfg, Path(out_dir), method.train, quiet, method.pending)

@@ -15,6 +15,11 @@ tie-break, the mean training performance on the target, written into its meta), 
 relaunch elsewhere continues the search instead of starting it again. Restoring copies
 what ``outputs/`` lacks: a relaunched sweep then skips the finished runs and continues
 the searches (their final runs start afresh), and ``make tables`` reads them.
+
+An HTS-CR run's final run (``final/``) is archived with it, like a run of its own. Where
+it replaces a final run of the older layout (in the run's own folder, moved by the runner
+to ``final.fixed/``), the archive's old copy of that final run goes to
+``results/archive/hts_cr_final_fixed/`` (kept, no longer read by the tables).
 """
 
 from __future__ import annotations
@@ -85,13 +90,35 @@ def _archive_search(run: Path, dst: Path) -> int:
 
 
 def _archived(run: Path, copy: Path) -> bool:
-    """``copy`` holds finished ``run`` already: the same ``meta.json``, its logs thinned."""
+    """``copy`` holds finished ``run`` already: the same ``meta.json``, its logs thinned
+    (an HTS-CR run's final run too)."""
     meta = copy / "meta.json"
+    final = run / "final"
     return (meta.exists() and meta.read_bytes() == (run / "meta.json").read_bytes()
-            and all((copy / f"{name}.gz").exists() for name in THIN if (run / name).exists()))
+            and all((copy / f"{name}.gz").exists() for name in THIN if (run / name).exists())
+            and (not final.exists() or _archived(final, copy / "final")))
 
 
-def archive(src: Path, dst: Path) -> dict:
+# where an HTS-CR run's older final run goes once a new one replaces it in the archive
+FIXED_FINALS = Path("results/archive/hts_cr_final_fixed")
+LEGACY_FINAL = ("eval.csv", "curriculum.csv.gz")
+
+
+def _final(run: Path, dst: Path, rel: Path, legacy_to: Path | None) -> int:
+    """An HTS-CR run's finished final run into ``dst/final``; the archive's copy of an
+    older-layout final run (in ``dst`` itself) moved to ``legacy_to/rel``."""
+    if _status(run / "final") != "finished":
+        return 0
+    if legacy_to is not None:
+        old = [dst / name for name in LEGACY_FINAL if (dst / name).exists()]
+        if old:
+            (legacy_to / rel).mkdir(parents=True, exist_ok=True)
+            for path in old:
+                shutil.move(path, legacy_to / rel / path.name)
+    return _copy(run / "final", dst / "final", KEEP) + _thin(run / "final", dst / "final")
+
+
+def archive(src: Path, dst: Path, legacy_to: Path | None = None) -> dict:
     counts = {"finished": 0, "searches": 0, "unchanged": 0, "bytes": 0}
     for run in run_folders(src):
         status, rel = _status(run), run.relative_to(src)
@@ -106,6 +133,7 @@ def archive(src: Path, dst: Path) -> dict:
             counts["bytes"] += _thin(run, dst / rel)
         if hts_cr:
             counts["bytes"] += _archive_search(run, dst / rel)
+            counts["bytes"] += _final(run, dst / rel, rel, legacy_to)
         counts["finished" if status == "finished" else "searches"] += 1
     return counts
 
@@ -127,13 +155,15 @@ def main(argv=None) -> dict:
     ap.add_argument("--restore", action="store_true", help="archive -> outputs")
     ap.add_argument("--outputs", type=Path, default=Path("outputs"))
     ap.add_argument("--archive", type=Path, default=Path("results/runs"))
+    ap.add_argument("--fixed-finals", type=Path, default=FIXED_FINALS,
+                    help="where older-layout HTS-CR final runs go once replaced")
     args = ap.parse_args(argv)
     if args.restore:
         c = restore(args.archive, args.outputs)
         print(f"restored {c['restored']} runs into {args.outputs} "
               f"({c['present']} there already)")
     else:
-        c = archive(args.outputs, args.archive)
+        c = archive(args.outputs, args.archive, legacy_to=args.fixed_finals)
         total = sum(p.stat().st_size for p in args.archive.rglob("*") if p.is_file())
         print(f"archived {c['finished']} finished runs and {c['searches']} unfinished "
               f"HTS-CR searches into {args.archive}, {c['unchanged']} finished runs there "

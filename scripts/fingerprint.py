@@ -37,6 +37,7 @@ def main(argv=None) -> None:
     ap.add_argument("out", type=Path)
     ap.add_argument("--steps", type=int, default=4096, help="total env steps per run")
     args = ap.parse_args(argv)
+    from analysis.collect import eval_path, run_file
     from runner.compose import compose
     from runner.run import run
     for domain, overrides in MATRIX:
@@ -47,8 +48,10 @@ def main(argv=None) -> None:
                       "progress_bar=false", "seed=3")
         out = args.out / domain / "_".join(o.replace("=", "-") for o in extra)
         run(cfg, out, quiet=True)
-        print(f"{domain:24s} {overrides:34s} curriculum {digest(out / 'curriculum.csv')} "
-              f"eval {digest(out / 'eval.csv')}", flush=True)
+        # an HTS-CR run's logs are its final run's (final/)
+        curriculum = run_file(out, "curriculum.csv") or out / "curriculum.csv"
+        print(f"{domain:24s} {overrides:34s} curriculum {digest(curriculum)} "
+              f"eval {digest(eval_path(out))}", flush=True)
 
 
 if __name__ == "__main__":

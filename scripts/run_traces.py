@@ -18,7 +18,7 @@ import numpy as np
 import pandas as pd
 from target_episodes import target_columns  # this folder, on the path when run as a script
 
-from analysis.collect import run_file
+from analysis.collect import eval_path, run_file
 from runner.folder import wall_whole
 from runner.io import read_json
 
@@ -26,7 +26,7 @@ from runner.io import read_json
 def run_traces(run: Path, parts: int = 4) -> dict:
     """One run's row. The budget is the run's ``total_steps`` (``meta.json``), cut into
     ``parts`` equal spans by the env step an episode ended at."""
-    ev = pd.read_csv(run / "eval.csv")
+    ev = pd.read_csv(eval_path(run))
     peak = ev.loc[ev.metric.idxmax()]
     meta = read_json(run / "meta.json")
     row = {"run": str(run), "peak": float(peak.metric), "peak_step": int(peak.step),
@@ -61,7 +61,7 @@ def main(argv=None) -> pd.DataFrame:
     args = ap.parse_args(argv)
     if args.parts < 1:
         ap.error("--parts must be at least 1")
-    runs = [r for r in args.runs if (r / "eval.csv").is_file() and (r / "meta.json").is_file()]
+    runs = [r for r in args.runs if eval_path(r).is_file() and (r / "meta.json").is_file()]
     if not runs:
         raise SystemExit("no run folder with eval.csv and meta.json among those given")
     df = pd.DataFrame([run_traces(r, args.parts) for r in runs])

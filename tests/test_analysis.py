@@ -28,7 +28,10 @@ def fake_run(root: Path, domain, method, seed, curve, *, progression="friction",
            "total_steps": 1000 * (len(curve) - 1)}
     OmegaConf.save(OmegaConf.create(cfg), d / "config.yaml")
     if baseline == "hts_cr":  # its search spent 8 budgets before the final run
-        (d / "hts_cr_search.csv").write_text(f"evaluation,env_steps\n0,4000\n1,{8000 * (len(curve) - 1)}\n")
+        (d / "hts_cr_search.csv").write_text(
+            "evaluation,curriculum,score,tiebreak,env_steps,best_so_far,best_curriculum\n"
+            f"0,0-0.5,{0.3 + 0.1 * seed},0,4000,{0.3 + 0.1 * seed},0-0.5\n"
+            f"1,0.5-0,0.1,0,{8000 * (len(curve) - 1)},{0.3 + 0.1 * seed},0-0.5\n")
     (d / "meta.json").write_text(json.dumps({"status": status}))
     lines = ["step,metric,episodes"] + [f"{1000 * i},{v},10" for i, v in enumerate(curve)]
     (d / "eval.csv").write_text("\n".join(lines) + "\n")
@@ -107,7 +110,7 @@ def test_bolding_rule_is_interval_overlap():
 # The bold cells of the paper's Tables 2-5, read off its LaTeX source by hand: one string
 # per row, one character per column (B bold, . not, - n/a), the columns as in its tables.
 PAPER_BOLD = {
-    "sota": {"friction_sampling": "BBBBBB", "exponential": "...B.B", "hts_cr": "B.....",
+    "sota": {"friction_sampling": "BBBBBB", "exponential": "...B.B", "hts_cr_best_score": "B.....",
              "rcg": "....--"},
     "formulations": {"friction_speed": "BBBB..", "friction_sampling": "BBBBBB",
                      "friction_monotonic": "B.BB.B"},

@@ -151,7 +151,8 @@ def test_each_named_method_is_the_folder_its_runs_get(compose_cfg, domain):
 
 
 def test_every_table_row_is_a_named_method_and_the_plans_follow_the_spec():
+    from analysis.layout import runs_of
     from analysis.plans import files
-    assert {m for t in TABLES.values() for m, _ in t["rows"]} <= set(METHODS)
+    assert {runs_of(m) for t in TABLES.values() for m, _ in t["rows"]} <= set(METHODS)
     for path, text in files().items():
         assert path.read_text() == text, f"{path}: run python -m analysis.plans"

@@ -1,9 +1,11 @@
 import json
+import shutil
 import re
 import sys
 
 import numpy as np
 import pandas as pd
+from omegaconf import OmegaConf
 import pytest
 
 from baselines.rcg import (PlainReplay, ProgressReplay, ReverseCurriculum, sample_nearby,
@@ -153,13 +155,18 @@ def test_hts_cr_smoke_run(compose_cfg, tmp_path, domain):
     assert log.env_steps.iloc[-1] + split.final_cost <= 3 * cfg.total_steps
     assert plan(cfg)["spent"] == log.env_steps.iloc[-1] + split.final_cost
     assert (log.best_so_far == log.score.cummax()).all()
-    ev = pd.read_csv(tmp_path / "h/eval.csv")
+    ev = pd.read_csv(tmp_path / "h/final/eval.csv")
     # the final run: T steps in all, sources included, evaluated from step 0
     assert ev.step.iloc[0] == 0 and cfg.total_steps <= ev.step.iloc[-1] < cfg.total_steps + split.rollout
     assert ev.metric.iloc[-1] == final
-    cur = pd.read_csv(tmp_path / "h/curriculum.csv")
-    sources = {float(c) for c in log.best_curriculum.iloc[-1].split("-")}
-    assert set(cur.complexity) <= sources | {1.0} and cur.complexity.iloc[-1] == 1.0
+    cur = pd.read_csv(tmp_path / "h/final/curriculum.csv")
+    best = [float(c) for c in log.best_curriculum.iloc[-1].split("-")]
+    assert set(cur.complexity) <= set(best) | {1.0}
+    # its phases: each source s / (L s + g) of T, as a score gave them
+    starts = OmegaConf.load(tmp_path / "h/final/config.yaml").progression.starts
+    source = int(cfg.total_steps * split.source_steps
+                 / (len(best) * split.source_steps + split.target_steps))
+    assert list(starts) == [k * source for k in range(len(best) + 1)]
     # resume: a relaunch of the finished search is skipped
     assert run(cfg, tmp_path / "h") == final
 
@@ -291,3 +298,35 @@ def test_an_archived_hts_cr_search_continues_on_a_fresh_machine(compose_cfg, tmp
     b = pd.read_csv(second / "gridworld/hts_cr/seed=0/hts_cr_search.csv")
     pd.testing.assert_frame_equal(a, b)
     assert calls["n"] == (len(a) - 2) + 1  # the 2 scores made before are not made again
+
+
+def test_hts_cr_final_run_of_other_phases_is_retrained_alone(compose_cfg, tmp_path, monkeypatch):
+    """A finished HTS-CR run whose final run has other phases (or the older layout, the
+    final run in the run's own folder) retrains its final run only: the search's log and
+    scores untouched, one training, the old final run set aside."""
+    import runner.run as rr
+    out = tmp_path / "gridworld/hts_cr/seed=0"
+    old = compose_cfg(*SMALL_HTS_CR, "baseline.final_phases=fixed")
+    run(old, out)
+    log = (out / "hts_cr_search.csv").read_bytes()
+    scores = {p: p.read_bytes() for p in sorted(out.glob("search/*/run_*/eval.csv"))}
+    original, calls = rr.Run.train, {"n": 0}
+    monkeypatch.setattr(rr.Run, "train", lambda self: (calls.__setitem__("n", calls["n"] + 1),
+                                                      original(self))[1])
+    assert run(old, out) is not None and calls["n"] == 0      # the same phases: skipped
+    new = compose_cfg(*SMALL_HTS_CR)
+    fixed_starts = list(OmegaConf.load(out / "final/config.yaml").progression.starts)
+    run(new, out)
+    assert calls["n"] == 1
+    assert (out / "hts_cr_search.csv").read_bytes() == log
+    assert {p: p.read_bytes() for p in sorted(out.glob("search/*/run_*/eval.csv"))} == scores
+    assert list(OmegaConf.load(out / "final/config.yaml").progression.starts) != fixed_starts
+    run(new, out)
+    assert calls["n"] == 1                                      # now up to date: skipped
+    # the older layout: the final run's files in the run's folder, no final/
+    for name in ("eval.csv", "curriculum.csv"):
+        (out / "final" / name).rename(out / name)
+    shutil.rmtree(out / "final")
+    run(new, out)
+    assert calls["n"] == 2 and (out / "final.fixed/eval.csv").exists()
+    assert not (out / "eval.csv").exists() and (out / "final/eval.csv").exists()

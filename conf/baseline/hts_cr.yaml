@@ -9,9 +9,9 @@
 #
 # Everything HTS-CR spends stays within budget_multiplier * T = 10 T (the paper: "trained
 # 10 times the amount compared to the other algorithms"): the search, and the final run
-# of the best curriculum, which spends T in all, its sources included, evaluated from
-# step 0 like every other method (its curve in the tables; its last evaluation is the
-# table's value, as the paper reports HTS-CR's final performance).
+# of the best curriculum (final/ in the run's folder), which spends T in all, its sources
+# included, evaluated from step 0 like every other method. The tables give two rows: the
+# best score (what HTS-CR reports of itself) and the final run's performance.
 #
 # The split: a score of a length-L curriculum costs 5 (L s + g) T with s = 1.25%,
 # g = 4.5%: 0.35 T for a pair, 0.4125 T for length 3, 0.475 T for length 4. The final
@@ -30,3 +30,10 @@ runs_per_evaluation: 5
 budget_multiplier: 10
 source_fraction: 0.0125
 target_fraction: 0.045
+final_phases: scored         # the final run's phases, as a score's, scaled to T: each of L
+                             # sources s / (L s + g) of T, the target g / (L s + g) (a pair:
+                             # 17.9% a source, 64.3% the target); fixed: each source s T,
+                             # the target the rest (the runs before it)
+score_scale: 1               # every score's phases (and the search's budget) times this:
+                             # 5 reads the paper's "10 times" as per run of a score
+                             # (s = 6.25%, g = 22.5%: conf/method/hts_cr_scores_x5.yaml)
