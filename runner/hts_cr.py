@@ -45,7 +45,7 @@ from runner.ppo import train_ppo
 FINAL = "final"           # the final run's folder, inside the HTS-CR run's
 # what the final run left in the HTS-CR run's own folder before it had one (moved into
 # final.fixed/ when a final run of today's phases replaces it)
-LEGACY_FINAL = ("eval.csv", "curriculum.csv", "model.zip", "ckpt")
+LEGACY_FINAL = ("eval.csv", "curriculum.csv", "curriculum.csv.gz", "model.zip", "ckpt")
 FIELDS = ["evaluation", "curriculum", "score", "tiebreak", "env_steps", "best_so_far",
           "best_curriculum"]
 
