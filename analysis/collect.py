@@ -28,6 +28,8 @@ from runner.identity import differences
 
 COLUMNS = ["domain", "method", "baseline", "progression", "formulation", "workers", "noise",
            "seed", "step", "metric", "run"]
+# an evaluation's mean return beside its metric (NaN where the run's eval.csv lacks it)
+EVAL_COLUMNS = ["return"]
 # per run, repeated on its rows: the budget T, every env step it spent (HTS-CR's search
 # included) and the domain's fixed sample-efficiency threshold; NaN where a runs.csv
 # written before them lacks them
@@ -36,7 +38,7 @@ RUN_COLUMNS = ["budget", "env_steps", "search_steps", "threshold"]
 # domain's ``table`` node, the progression's or baseline's ``title``), so a label changed
 # after a run re-tabulates it; a domain or method the repository lacks takes the run's own
 DISPLAY_COLUMNS = ["domain_label", "unit", "order", "metric_name", "label"]
-ALL_COLUMNS = COLUMNS + RUN_COLUMNS + DISPLAY_COLUMNS
+ALL_COLUMNS = COLUMNS + EVAL_COLUMNS + RUN_COLUMNS + DISPLAY_COLUMNS
 CONF = Path(__file__).resolve().parents[1] / "conf"
 # the run folders an HTS-CR run holds: its scores' sub-runs, its final run and the final
 # run an older layout kept in the run's own folder (runner.hts_cr)
@@ -94,7 +96,7 @@ def best_score_rows(run: Path, frame: pd.DataFrame) -> pd.DataFrame:
     row = frame.iloc[:1].copy()
     row["method"] = row.method + BEST_SCORE
     row["label"] = row.label + " (best score)"
-    row["step"], row["metric"] = int(best.env_steps), float(best.score)
+    row["step"], row["metric"], row["return"] = int(best.env_steps), float(best.score), math.nan
     return row
 
 
@@ -127,6 +129,7 @@ def load_run(path: Path) -> pd.DataFrame:
         "formulation": cfg.progression.get("formulation"), "workers": int(cfg.workers),
         "noise": cfg.noise.kind, "seed": int(cfg.seed), "step": ev.step.astype(int),
         "metric": ev.metric.astype(float), "run": str(path),
+        "return": ev["return"].astype(float) if "return" in ev else math.nan,
         "budget": OmegaConf.select(cfg, "total_steps", default=math.nan),
         "env_steps": search + int(ev.step.max()), "search_steps": search,
         # the current threshold, like the labels (reporting, not what the run trained with)
@@ -343,8 +346,10 @@ def run_file(run: Path, name: str) -> Path | None:
 
 
 def default_sources() -> list[Path]:
-    """The default sources that exist, or the committed aggregate when none does."""
-    return [p for p in DEFAULT_SOURCES if p.is_dir()] or [Path("results/runs.csv")]
+    """The default sources that exist, the archive first (a run in both is named by its
+    archived copy, so the aggregate written is the same with or without ``outputs/``), or
+    the committed aggregate when none does."""
+    return [p for p in reversed(DEFAULT_SOURCES) if p.is_dir()] or [Path("results/runs.csv")]
 
 
 def add_runs_argument(ap) -> None:

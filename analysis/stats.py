@@ -62,6 +62,13 @@ def final_performance(df: pd.DataFrame) -> tuple[float, float, int, int]:
     return m, hw, n, int(last.step.max())
 
 
+def last_evaluations(df: pd.DataFrame, k: int = 3) -> tuple[float, float, int]:
+    """Each seed's mean over its last ``k`` evaluations, so one evaluation's spike shows
+    against the best performance: ``(mean, half-width, n)``."""
+    last = df.sort_values("step").groupby("seed").tail(k)
+    return mean_ci(last.groupby("seed").metric.mean().to_numpy())
+
+
 def area_under_curve(df: pd.DataFrame) -> tuple[float, float, int]:
     """The evaluation curve's mean over the run (trapezoids in env steps, divided by the
     steps covered), in the metric's units, per seed: ``(mean, half-width, n)``."""

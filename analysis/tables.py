@@ -31,8 +31,8 @@ from analysis.collect import (add_runs_argument, default_label, default_sources,
                               domain_display, load_for_cli)
 from analysis.layout import BEST_SCORE, TABLES, unlisted
 from analysis.paper_values import paper_value
-from analysis.stats import (area_under_curve, best_performance, bold, final_performance, order,
-                            pm, steps_to_threshold)
+from analysis.stats import (area_under_curve, best_performance, bold, final_performance,
+                            last_evaluations, order, pm, steps_to_threshold)
 
 # how the comparison table's two HTS-CR rows are made
 HTS_CR_ROWS = (
@@ -109,8 +109,23 @@ def is_hts_cr(sub: pd.DataFrame) -> bool:
     return bool((sub.baseline == "hts_cr").all())
 
 
-def cells(df: pd.DataFrame, spec: dict) -> dict:
-    """``{(method, domain): (mean, half-width, n) | "n/a" | None}`` in display units."""
+def table_value(sub: pd.DataFrame) -> tuple:
+    """The paper's rule: the best performance (HTS-CR's rows: each seed's last value)."""
+    return (final_performance if is_hts_cr(sub) else best_performance)(sub)[:3]
+
+
+def curve_value(stat):
+    """A statistic of a run's curve (``last_evaluations``, ``area_under_curve``), which
+    a best-score row (one value, not a curve) does not have."""
+    def value(sub: pd.DataFrame):
+        return None if sub.method.iloc[0].endswith(BEST_SCORE) else stat(sub)
+    return value
+
+
+def cells(df: pd.DataFrame, spec: dict, value=table_value, k: float | None = None) -> dict:
+    """``{(method, domain): (mean, half-width, n) | "n/a" | None}`` in display units
+    (``k`` times the metric, or the domain's scale): ``value`` of each cell's rows, by
+    default the paper's rule (:func:`table_value`)."""
     out = {}
     for method, _ in spec["rows"]:
         for domain in spec["domains"]:
@@ -118,10 +133,23 @@ def cells(df: pd.DataFrame, spec: dict) -> dict:
             if sub.empty:
                 out[method, domain] = "n/a" if not_applicable(method, domain) else None
                 continue
-            m, hw, n, _ = (final_performance if is_hts_cr(sub) else best_performance)(sub)
-            k = scale(df, domain)
-            out[method, domain] = (m * k, hw * k, n)
+            got = value(sub)
+            if got is None:
+                out[method, domain] = None
+                continue
+            m, hw, n = got
+            f = scale(df, domain) if k is None else k
+            out[method, domain] = (m * f, hw * f, n)
     return out
+
+
+LAST = curve_value(last_evaluations)
+AREA = curve_value(area_under_curve)
+# the domains whose tables also give the return from the start (beside the success rate)
+RETURN_DOMAINS = ("gridworld",)
+# the domains whose cells saturate at the paper's rule: their orderings and claims are
+# also decided by the area under the evaluation curve
+AREA_DOMAINS = ("gridworld",)
 
 
 def method_groups(spec: dict) -> list[tuple]:
@@ -218,17 +246,24 @@ def ranked(values: dict, labels: dict) -> str:
     return out
 
 
-def ordering_table(ours: dict, paper: dict, spec: dict) -> str:
+def ordering_table(ours: dict, paper: dict, spec: dict, by_area: dict | None = None) -> str:
     """Per domain (per method group where the table has groups), over the methods with a
     value both here and in the paper: each side's order by mean, Kendall's tau-b between
     the two sets of means, and the method pairs whose intervals the paper separates: how
-    many this reproduction separates the same way, the other way, or not at all."""
+    many this reproduction separates the same way, the other way, or not at all. On the
+    domains of ``AREA_DOMAINS``, ``by_area`` (our cells by the area under the curve) gives
+    a second line, against the paper's same values."""
     from scipy.stats import kendalltau
     labels = dict(spec["rows"])
     lines = ["| Domain | The paper, by mean | This reproduction, by mean | Kendall τ "
              "| Pairs the paper separates: same / reversed / overlapping here |",
              "|---|---|---|---|---|"]
-    for d in spec["domains"]:
+    sides = [(d, ours, "") for d in spec["domains"]]
+    if by_area:
+        at = {d: i for i, (d, _, _) in enumerate(sides)}
+        for d in reversed([d for d in spec["domains"] if d in AREA_DOMAINS]):
+            sides.insert(at[d] + 1, (d, by_area, ", by area under the curve"))
+    for d, ours, suffix in sides:
         for group in method_groups(spec):
             both = [m for m in group if isinstance(ours.get((m, d)), tuple)
                     and isinstance(paper.get((m, d)), tuple)]
@@ -245,7 +280,7 @@ def ordering_table(ours: dict, paper: dict, spec: dict) -> str:
                         got = order(mine[a], mine[b])
                         counts["overlap" if got == "overlap" else
                                "same" if got == want else "reversed"] += 1
-            lines.append(f"| {spec['labels'][d]} | {ranked(theirs, labels)} "
+            lines.append(f"| {spec['labels'][d]}{suffix} | {ranked(theirs, labels)} "
                          f"| {ranked(mine, labels)} | {'—' if math.isnan(tau) else f'{tau:+.2f}'} "
                          f"| {counts['same']} / {counts['reversed']} / {counts['overlap']} |")
     return "\n".join(lines) if len(lines) > 2 else "no domain has two such methods yet"
@@ -292,17 +327,40 @@ def efficiency_table(df: pd.DataFrame, spec: dict) -> str:
     return "\n".join(lines)
 
 
-def claim_cells(df: pd.DataFrame) -> tuple[Cells, Cells]:
+def returns_section(df: pd.DataFrame, spec: dict) -> list[str]:
+    """On the domains of ``RETURN_DOMAINS``: the return from the start (``eval.csv``'s
+    ``return``), best performance and mean of the last three evaluations, in its units."""
+    out = []
+    for d in (d for d in spec["domains"] if d in RETURN_DOMAINS):
+        sub = df[df.domain == d].assign(metric=df["return"]).dropna(subset=["metric"])
+        if sub.empty:
+            continue
+        one = {**spec, "domains": [d], "labels": {d: "Best"}}
+        best = cells(sub, one, k=1.0)
+        last = {(m, "last"): v for (m, _), v in cells(sub, one, LAST, k=1.0).items()}
+        both = {**one, "domains": [d, "last"], "labels": {d: "Best", "last": "Last three"}}
+        out += ["", f"### {spec['labels'][d]}: the return from the start", "",
+                "The evaluation episodes' mean return (the success rate's episodes), its best "
+                "point and the mean of the last three evaluations, mean ± 95% CI over seeds.",
+                "", markdown(values := {**best, **last}, both, bold_keys(values, both))]
+    return out
+
+
+def claim_cells(df: pd.DataFrame) -> tuple[Cells, Cells, Cells]:
     """This reproduction's cells and the paper's over the three ablation tables, for
-    ``analysis.claims``."""
-    ours, paper, methods, domains = {}, {}, {}, {}
+    ``analysis.claims``; and ours again with the domains of ``AREA_DOMAINS`` by the area
+    under the curve."""
+    ours, paper, area, methods, domains = {}, {}, {}, {}, {}
     for name in ("formulations", "multiprocessing", "noise"):
         spec = resolve(df, TABLES[name])
         ours.update({(name, m, d): v for (m, d), v in cells(df, spec).items()})
+        area.update({(name, m, d): v for (m, d), v in cells(df, spec, AREA).items()
+                     if d in AREA_DOMAINS})
         paper.update({(name, m, d): v for (m, d), v in paper_cells(name, spec).items()})
         methods.update({(name, m): label for m, label in spec["rows"]})
         domains.update(spec["labels"])
-    return Cells(ours, methods, domains), Cells(paper, methods, domains)
+    return (Cells(ours, methods, domains), Cells(paper, methods, domains),
+            Cells({**ours, **area}, methods, domains))
 
 
 def write_tables(df: pd.DataFrame, skipped, out: Path, command: str) -> list[Path]:
@@ -326,7 +384,14 @@ def write_tables(df: pd.DataFrame, skipped, out: Path, command: str) -> list[Pat
                 + (f" {spec['caption']}" if spec.get("caption") else ""), "",
                 "## This reproduction", "",
                 markdown(ours, spec, b, extra=env_steps_column(df, spec) if name == "sota"
-                         else None),
+                         else None), "",
+                "### The mean of the last three evaluations", "",
+                "Each seed's mean over its last three evaluations, mean ± 95% CI over seeds "
+                "(bold by the same rule), beside the best performance above: a cell whose "
+                "best is one evaluation's spike stands lower here. A best-score row has no "
+                "curve (—).", "",
+                markdown(last := cells(df, spec, LAST), spec, bold_keys(last, spec)),
+                *returns_section(df, spec),
                 "", "## The paper", "", markdown(paper, spec, bold_keys(paper, spec), False),
                 "", "## Difference (ours − paper, means)", "",
                 markdown(difference(ours, paper), spec, set(), False), "",
@@ -334,8 +399,11 @@ def write_tables(df: pd.DataFrame, skipped, out: Path, command: str) -> list[Pat
                 "Over the methods with a value here and in the paper: each side's order by "
                 "mean (`=`: the same printed mean), Kendall's tau-b between the two "
                 "(— where one side ties throughout), and the pairs of methods whose "
-                "intervals the paper separates, by how this reproduction orders them.", "",
-                ordering_table(ours, paper, spec), ""]
+                "intervals the paper separates, by how this reproduction orders them. "
+                "The grid world, whose cells saturate at the best performance, is also "
+                "ordered by the area under the evaluation curve (the curve's mean over the "
+                "run), against the paper's same values.", "",
+                ordering_table(ours, paper, spec, cells(df, spec, AREA)), ""]
         if name == "sota":
             text += ["## Sample efficiency (beyond the paper)", "",
                      "Area under the curve: the evaluation curve's mean over the run, in the "
@@ -373,7 +441,8 @@ def main(argv=None) -> list[Path]:
     agg = args.out / "tables" / "aggregate.md"
     agg.write_text(aggregate_table(df, command, lambda m, d: not not_applicable(m, d)))
     claims = args.out / "tables" / "claims.md"
-    claims.write_text(claims_markdown(*claim_cells(df), command))
+    ours, paper, by_area = claim_cells(df)
+    claims.write_text(claims_markdown(ours, paper, command, by_area))
     written += [agg, claims]
     print(f"{df.run.nunique()} runs from {' and '.join(map(str, args.runs))}, "
           f"{len(skipped)} skipped -> "

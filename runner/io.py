@@ -15,8 +15,12 @@ from datetime import datetime, timezone
 from importlib import metadata
 from pathlib import Path
 
-# the code a run trains with: what `code_hash` digests (configuration is the identity's)
+# the code that computes what a run logs: what `code_hash` digests (configuration is the
+# identity's); not the lifecycle around training (folders, identity, this metadata, the
+# dispatch to a method, HTS-CR's planner), which computes none of it
 TRAINING_CODE = ("curriculum", "envs", "runner", "baselines", "train.py")
+LIFECYCLE = ("runner/__init__.py", "runner/folder.py", "runner/identity.py", "runner/io.py",
+             "runner/methods.py", "runner/run.py", "runner/hts_cr_plan.py")
 # the instruction sets whose kernels torch and numpy pick between (reproducibility across machines)
 CPU_FLAGS = ("sse4_2", "avx", "avx2", "fma", "f16c", "avx512f", "avx512bw", "avx512vl",
              "avx512_vnni", "avx512_bf16", "amx_tile", "amx_bf16", "amx_int8")
@@ -107,6 +111,8 @@ def code_hash(repo: Path) -> str:
     for top in TRAINING_CODE:
         root = repo / top
         for f in sorted(root.rglob("*.py")) if root.is_dir() else [root]:
+            if f.relative_to(repo).as_posix() in LIFECYCLE:
+                continue
             h.update(f.relative_to(repo).as_posix().encode() + b"\0")
             h.update(f.read_bytes() + b"\0")
     return h.hexdigest()[:16]

@@ -2,6 +2,7 @@
 
     python scripts/archive.py                 # outputs/ -> results/runs/ (commit it)
     python scripts/archive.py --restore       # results/runs/ -> outputs/ (a fresh machine)
+    python scripts/archive.py --calibration   # calibration/ -> results/calibration/
 
 The archive holds each run's small files: ``config.yaml``, ``meta.json``, ``eval.csv``
 and RCG's ``rcg.csv`` / HTS-CR's ``hts_cr_search.csv``, and, thinned and gzipped, its
@@ -150,14 +151,44 @@ def restore(src: Path, dst: Path) -> dict:
     return counts
 
 
+def archive_calibration(src: Path, dst: Path, old_to: Path) -> int:
+    """Each domain's finished calibration runs (``calibration/<d>/uniform/seed=*``) to
+    ``dst/<d>/seed=*`` with their config, meta and evaluations; a domain's earlier
+    calibration there, of other runs, moves to ``old_to/<d>`` first."""
+    done = 0
+    for run in run_folders(src, "*/uniform/seed=*"):
+        if _status(run) != "finished":
+            continue
+        domain = run.parent.parent.name
+        copy = dst / domain / run.name
+        if (copy / "meta.json").exists() and (copy / "meta.json").read_bytes() == \
+                (run / "meta.json").read_bytes():
+            continue
+        if (dst / domain).exists() and not (copy / "config.yaml").exists() \
+                and not (old_to / domain).exists():
+            old_to.mkdir(parents=True, exist_ok=True)
+            shutil.move(dst / domain, old_to / domain)
+        _copy(run, copy, ("config.yaml", "meta.json", "eval.csv"))
+        done += 1
+    return done
+
+
 def main(argv=None) -> dict:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--restore", action="store_true", help="archive -> outputs")
+    ap.add_argument("--calibration", action="store_true",
+                    help="calibration/ -> results/calibration/ (an earlier calibration of a "
+                         "domain, without config.yaml, to results/archive/calibration_v1/)")
     ap.add_argument("--outputs", type=Path, default=Path("outputs"))
     ap.add_argument("--archive", type=Path, default=Path("results/runs"))
     ap.add_argument("--fixed-finals", type=Path, default=FIXED_FINALS,
                     help="where older-layout HTS-CR final runs go once replaced")
     args = ap.parse_args(argv)
+    if args.calibration:
+        n = archive_calibration(Path("calibration"), Path("results/calibration"),
+                                Path("results/archive/calibration_v1"))
+        print(f"archived {n} finished calibration runs into results/calibration")
+        return {"calibration": n}
     if args.restore:
         c = restore(args.archive, args.outputs)
         print(f"restored {c['restored']} runs into {args.outputs} "

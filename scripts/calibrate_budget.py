@@ -6,7 +6,7 @@
 
 The calibration runs train to the domain's ``calibration.cap``. The calibration's length
 is the shortest of ``calibration.steps``, twice that, four times ..., and the cap, at
-which Uniform's evaluations have plateaued (``plateau``); a prefix of a longer Uniform
+which Uniform has learned something and its evaluations have plateaued (``plateau``); a prefix of a longer Uniform
 run is the shorter run, since nothing Uniform or PPO does depends on the run's length.
 On that length, quick = 2 x the first env step at which Uniform's mean evaluation (over
 its seeds) reaches 90% of its own final level (the mean of its last 3 evaluations),
@@ -83,16 +83,20 @@ def budget(mean: pd.Series, cap: int, factor: float = 2.0, share: float = 0.9,
 def lengths(first: int, cap: int) -> list[int]:
     """first, 2 first, 4 first, ... below the cap, then the cap."""
     out = []
-    while first < cap:
+    while first < 0.99 * cap:   # a cap a rollout past a doubled length is that length
         out.append(first)
         first *= 2
     return [*out, cap]
 
 
 def calibrate(table: pd.DataFrame, first: int, cap: int, round_to: int = 50_000) -> dict:
-    """The shortest length that plateaus (or the cap), and the rule's budget on it."""
+    """The shortest length at which Uniform has learned (its final level above its first
+    evaluation) and plateaued, or the cap; the rule's budget on it."""
     for n in lengths(first, cap):
-        test = plateau(table[table.index <= n])
+        part = table[table.index <= n]
+        test = plateau(part)
+        mean = part.mean(axis=1)
+        test["passed"] &= bool(mean.iloc[-3:].mean() > mean.iloc[0])  # not a flat start
         if test["passed"]:
             break
     res = budget(table[table.index <= n].mean(axis=1), cap=n, round_to=round_to)

@@ -17,7 +17,8 @@ GOLDEN = Path(__file__).parent / "golden"
 
 
 def fake_run(root: Path, domain, method, seed, curve, *, progression="friction",
-             formulation="sampling", baseline="none", workers=8, noise="none", status="finished"):
+             formulation="sampling", baseline="none", workers=8, noise="none", status="finished",
+             returns=None):
     d = root / domain / method / f"seed={seed}"
     d.mkdir(parents=True)
     threshold = 175.0 if domain == "predator_prey" else 0.8
@@ -33,7 +34,11 @@ def fake_run(root: Path, domain, method, seed, curve, *, progression="friction",
             f"0,0-0.5,{0.3 + 0.1 * seed},0,4000,{0.3 + 0.1 * seed},0-0.5\n"
             f"1,0.5-0,0.1,0,{8000 * (len(curve) - 1)},{0.3 + 0.1 * seed},0-0.5\n")
     (d / "meta.json").write_text(json.dumps({"status": status}))
-    lines = ["step,metric,episodes"] + [f"{1000 * i},{v},10" for i, v in enumerate(curve)]
+    if returns is None:
+        lines = ["step,metric,episodes"] + [f"{1000 * i},{v},10" for i, v in enumerate(curve)]
+    else:
+        lines = ["step,metric,episodes,return"] + [
+            f"{1000 * i},{v},10,{r}" for i, (v, r) in enumerate(zip(curve, returns))]
     (d / "eval.csv").write_text("\n".join(lines) + "\n")
     return d
 
@@ -52,6 +57,11 @@ def synthetic(root: Path):
     for seed in range(2):
         fake_run(root, "point_maze", "hts_cr", seed, [0.5, 0.7, 0.6], progression="schedule",
                  baseline="hts_cr")
+        # the grid world saturates: both reach 1.0, friction sooner (its area is larger)
+        fake_run(root, "gridworld", "friction_sampling", seed, [0.0, 1.0, 1.0, 1.0], workers=4,
+                 returns=[-50, 150 + seed, 160, 165])
+        fake_run(root, "gridworld", "exponential", seed, [0.0, 0.2, 1.0, 1.0], workers=4,
+                 progression="exponential", returns=[-50, 0, 150, 160 + seed])
 
 
 def test_mean_ci_equals_scipy():
@@ -156,7 +166,7 @@ def test_the_ordering_against_the_paper_counts_pairs_by_their_intervals():
 def test_golden_sota_table(tmp_path):
     synthetic(tmp_path)
     df, skipped = collect(tmp_path)
-    assert skipped == [] and df.run.nunique() == 18
+    assert skipped == [] and df.run.nunique() == 22
     tables.write_tables(df, skipped, tmp_path / "out", "make tables")
     got = (tmp_path / "out/tables/sota.md").read_text()
     # tests/golden/sota.md was written by this code once and checked by hand
