@@ -5,6 +5,13 @@ the agent in place. Health starts at 100, -1 per step, +10 per food eaten (a new
 appears at a random free cell), -100 when the predator catches the agent; the reward is
 the change in health. The episode ends at health <= 0, or after 1000 steps.
 
+Variants of these rules, for measuring what the paper's numbers imply (docs/design.md,
+"Predator-prey's ceiling"; the defaults are the rules above): ``max_health`` caps health
+(food restores it up to full; None: no cap), ``food_respawn=False`` eats food for good
+(the episode's food is all there is), ``predator_moves`` is the predator's cells per
+step (a fraction: one more cell with that probability), and ``catch_distance`` the
+Manhattan distance at which it catches (0: on the agent's cell).
+
 Each step: the agent moves and eats; then the predator, unless frozen, steps one cell
 toward the agent (along a random one of the axes that shorten the distance); if it then
 shares the agent's cell it attacks and stays still for ``freeze`` steps.
@@ -28,13 +35,19 @@ MOVES = np.array([(-1, 0), (1, 0), (0, -1), (0, 1)])
 class PredatorPrey(gym.Env):
     def __init__(self, size: int = 11, max_steps: int = 1000, initial_health: float = 100.0,
                  food_reward: float = 10.0, catch_penalty: float = 100.0,
-                 hold_agent: bool = False):
+                 hold_agent: bool = False, max_health: float | None = None,
+                 food_respawn: bool = True, predator_moves: float = 1,
+                 catch_distance: int = 0):
         self.size = int(size)
         self.hold_agent = bool(hold_agent)  # the agent stays where it is whatever it is told
         self.max_steps = int(max_steps)
         self.initial_health = float(initial_health)
         self.food_reward = float(food_reward)
         self.catch_penalty = float(catch_penalty)
+        self.max_health = None if max_health is None else float(max_health)
+        self.food_respawn = bool(food_respawn)
+        self.predator_moves = float(predator_moves)
+        self.catch_distance = int(catch_distance)
         n = self.size
         self.observation_space = spaces.Box(0.0, 1.0, (3, n, n), np.float32)
         self.action_space = spaces.Discrete(4)
@@ -90,17 +103,27 @@ class PredatorPrey(gym.Env):
         a = tuple(self.agent)
         if self.food[a]:
             self.health += self.food_reward
+            if self.max_health is not None:
+                self.health = min(self.health, self.max_health)
             self.food[a] = False
             occupied = self.food.copy()
             occupied[a] = True
             occupied[tuple(self.predator)] = True
-            self.food[self._free_cell(occupied)] = True
+            if self.food_respawn and not occupied.all():
+                self.food[self._free_cell(occupied)] = True
         caught = False
         if self.frozen > 0:
             self.frozen -= 1
         else:
-            self._predator_step()
-            if np.array_equal(self.predator, self.agent):
+            moves = int(self.predator_moves)
+            extra = self.predator_moves - moves
+            if extra > 0:  # no draw at a whole number of moves (today's rules)
+                moves += int(self.np_random.random() < extra)
+            for _ in range(moves):
+                if np.array_equal(self.predator, self.agent):
+                    break
+                self._predator_step()
+            if np.abs(self.predator - self.agent).sum() <= self.catch_distance:
                 self.health -= self.catch_penalty
                 self.frozen = self.freeze
                 caught = True

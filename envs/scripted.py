@@ -95,8 +95,9 @@ class FleeAndForage:
     among them go toward the nearest food. On the target task it survives the full 1,000
     steps (``tests/test_envs.py``), where a random policy lasts about 10."""
 
-    def __init__(self, safe: int = 3):
+    def __init__(self, safe: int = 3, forage: bool = True):
         self.safe = int(safe)
+        self.forage = bool(forage)   # False: flee only (food ignored)
 
     def __call__(self, obs) -> int:
         from envs.predator_prey import MOVES
@@ -107,7 +108,7 @@ class FleeAndForage:
         for action, move in enumerate(MOVES):
             p = np.clip(agent + move, 0, size - 1)
             threat = int(np.abs(p - predator).sum())
-            near = int(np.abs(food - p).sum(axis=1).min()) if len(food) else 0
+            near = int(np.abs(food - p).sum(axis=1).min()) if len(food) and self.forage else 0
             key = (min(threat, self.safe), -near, threat)
             if best_key is None or key > best_key:
                 best, best_key = action, key

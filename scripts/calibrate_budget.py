@@ -36,6 +36,7 @@ from runner.io import code_hash, read_json  # noqa: E402
 TAIL = 1 / 3     # the plateau test's window: the last third of the calibration's steps
 RISE = 0.10      # plateaued: the rise over that window, at its 95% upper bound, is at most
                  # this share of the final level
+MIN_DOF = 5      # fewer evaluations in the window than seeds + 6: too few to tell, not passed
 
 
 def plateau(table: pd.DataFrame, tail: float = TAIL, rise: float = RISE) -> dict:
@@ -45,7 +46,7 @@ def plateau(table: pd.DataFrame, tail: float = TAIL, rise: float = RISE) -> dict
     rise at the slope's one-sided 95% upper bound (t, n - seeds - 1 degrees of freedom)
     held against ``rise`` x the final level. Noise widens the bound, so a noisy curve does
     not pass by chance, and a window of many evaluations keeps one evaluation from
-    deciding it. ``table``: step x seed evaluations (``analysis.stats.curves``)."""
+    deciding it (one of fewer than :data:`MIN_DOF` degrees of freedom never passes). ``table``: step x seed evaluations (``analysis.stats.curves``)."""
     steps = table.index.to_numpy(dtype=float)
     window = table[steps >= steps[0] + (1 - tail) * (steps[-1] - steps[0])]
     x = window.index.to_numpy(dtype=float)[:, None] - window.index.to_numpy(dtype=float).mean()
@@ -57,7 +58,7 @@ def plateau(table: pd.DataFrame, tail: float = TAIL, rise: float = RISE) -> dict
     resid = y - slope * x
     se = math.sqrt(float((resid ** 2).sum()) / max(dof, 1) / float((x * x).sum()))
     span = float(window.index[-1] - window.index[0])
-    upper = (slope + stats.t.ppf(0.95, max(dof, 1)) * se) * span
+    upper = (slope + stats.t.ppf(0.95, dof) * se) * span if dof >= MIN_DOF else math.inf
     final = float(table.mean(axis=1).iloc[-3:].mean())
     return {"slope": slope, "rise": slope * span, "rise_upper": upper, "final": final,
             "points": int(y.size), "passed": upper <= rise * abs(final)}

@@ -200,3 +200,42 @@ def test_policy_at_tells_a_policy_that_pushes_one_way_from_a_random_one(tmp_path
     assert np.allclose(out["mean_action"], -10.0, atol=1e-5)
     assert out["mean_action"].shape == (10, 2)
     assert out["policy"][0] == 0.0 < out["random"][0]
+
+
+def _calibration_curves(level, seeds=3, steps=4_000_000, every=50_000, noise=0.02, seed=0):
+    """step x seed evaluations of ``level(step)`` plus noise."""
+    rng = np.random.default_rng(seed)
+    grid = np.arange(0, steps + 1, every)
+    return pd.DataFrame({f"seed={100 + k}": np.clip(level(grid) + rng.normal(0, noise, grid.size),
+                                                   0, 1) for k in range(seeds)}, index=grid)
+
+
+def test_the_plateau_test_passes_a_level_and_fails_a_rise_or_a_noisy_window():
+    from scripts.calibrate_budget import calibrate, plateau
+    learned = _calibration_curves(lambda s: np.minimum(s / 1_000_000, 1.0) * 0.9)
+    rising = _calibration_curves(lambda s: 0.2 * s / 4_000_000)
+    assert plateau(learned)["passed"] and not plateau(rising)["passed"]
+    # the same level with few noisy evaluations: the bound widens, the test does not pass
+    few = _calibration_curves(lambda s: np.full(s.shape, 0.5), seeds=1, every=1_000_000,
+                              noise=0.2)
+    assert not plateau(few)["passed"]
+    # the shortest length that has learned and plateaued: not the flat start, not the cap
+    late = _calibration_curves(lambda s: np.where(s < 1_000_000, 0.0, 0.9))
+    res = calibrate(late, first=500_000, cap=4_000_000)
+    assert res["length"] == 2_000_000 and res["plateau"]["passed"]
+    assert res["reached"] == 1_000_000 and res["quick"] == 2_000_000
+    never = calibrate(rising, first=500_000, cap=4_000_000)
+    assert never["length"] == 4_000_000 and "failed calibration" in never["why"]
+
+
+def test_a_calibration_of_other_training_code_is_refused(tmp_path):
+    import json
+    from scripts.calibrate_budget import load
+    run = tmp_path / "uniform/seed=100"
+    run.mkdir(parents=True)
+    (run / "meta.json").write_text(json.dumps({"status": "finished", "code_hash": "0" * 16}))
+    (run / "eval.csv").write_text("step,metric\n0,0.0\n1000,0.5\n")
+    with pytest.raises(SystemExit, match="trained with other code"):
+        load(tmp_path / "uniform", any_code=False)
+    table, _ = load(tmp_path / "uniform", any_code=True)
+    assert list(table.index) == [0, 1000]

@@ -26,8 +26,9 @@ calibration:                  # Uniform's long runs that set budgets.quick (conf
 budgets:                      # total env steps per run, by budget (conf/budget/)
   smoke: 2048
   quick: 1000000               # the calibration rule (docs/design.md, "Budgets"): Uniform, seeds
-                                # 100-102, 1M steps each, never succeeds from S (final level 0,
-                                # peak 0.7% at 20k), so the cap: scripts/calibrate_budget.py
+                                # 100-102, 1M steps each on earlier code, never succeeds from S:
+                                # the cap. On today's code to 2M, only seed 100 learns (1.85M);
+                                # no plateau: the next calibration sets it
   long: 1000000
 ppo: {}                       # overrides of conf/ppo/ppo.yaml for this domain
 rcg:
