@@ -14,6 +14,8 @@ import functools
 import pickle
 import random
 import shutil
+import sys
+import zipfile
 from pathlib import Path
 
 import numpy as np
@@ -22,8 +24,8 @@ from omegaconf import DictConfig, OmegaConf
 import envs
 from curriculum.mapping import Mapping
 from curriculum.wrapper import CurriculumWrapper
-from runner.config import (eval_interval, noise_for, ppo_settings, progression_class, seeds,
-                           worker_progressions)
+from runner.config import (ConfigError, eval_interval, noise_for, ppo_settings,
+                           progression_class, seeds, worker_progressions)
 from runner.folder import record_wall
 from runner.io import CsvLog, write_atomic
 
@@ -31,6 +33,7 @@ from runner.io import CsvLog, write_atomic
 # update (an exact resume); 1 (read still): progressions and counters only, the
 # episodes in flight restarted
 CHECKPOINT_VERSION = 2
+KEEP_CHECKPOINTS = 2      # the latest and the one before it (a damaged latest falls back)
 CURRICULUM_FIELDS = ["step", "worker", "episode", "worker_step", "complexity",
                      "mapped_complexity", "performance", "return", "length"]
 
@@ -246,9 +249,9 @@ class Run:
         tmp.rename(final)
         record_wall(self.out)  # the time to here counts, should the run be killed now
         write_atomic(ckpt / "latest", name + "\n")
-        for old in ckpt.glob("step_*"):
-            if old.name != name:
-                shutil.rmtree(old, ignore_errors=True)
+        # this checkpoint and the one before it: a damaged latest falls back to that one
+        for old in sorted(ckpt.glob("step_*"), reverse=True)[KEEP_CHECKPOINTS:]:
+            shutil.rmtree(old, ignore_errors=True)
 
     def _inner_venv(self):
         return getattr(self.venv, "venv", self.venv)  # under VecNormalize, if any
@@ -286,13 +289,31 @@ class Run:
             self.venv.env_method("load_state_dict", w, indices=[i])
 
     def load_checkpoint(self):
-        latest = self.out / "ckpt" / "latest"
+        """``(folder, state)`` of the newest checkpoint that loads: the one ``latest``
+        names, else the one before it, saying so in one line; None when the run has none;
+        :class:`CheckpointError` when none of them loads."""
+        ckpt = self.out / "ckpt"
+        latest = ckpt / "latest"
         if not latest.exists():
             return None
-        path = self.out / "ckpt" / latest.read_text().strip()
-        with open(path / "state.pkl", "rb") as f:
-            state = pickle.load(f)
-        return path, state
+        named = ckpt / latest.read_text().strip()
+        candidates = [named, *sorted((p for p in ckpt.glob("step_*") if p != named),
+                                     reverse=True)]
+        failed = []
+        for path in candidates:
+            try:
+                state = _loadable(path)
+            except (OSError, EOFError, pickle.UnpicklingError, zipfile.BadZipFile, ValueError,
+                    KeyError, AttributeError) as e:
+                failed.append(f"{path.name}: {type(e).__name__}: {e}".rstrip(": "))
+                continue
+            if failed:
+                print(f"{self.out}: checkpoint {failed[0]}; resuming from {path.name} instead",
+                      file=sys.stderr)
+            return path, state
+        raise CheckpointError(
+            f"{self.out}: no checkpoint loads ({'; '.join(failed)}); rerun with replace=true "
+            f"to move the run aside and train it afresh")
 
     # -- evaluation -------------------------------------------------------------------
     def run_eval(self, model) -> None:
@@ -337,6 +358,8 @@ class Run:
         logger = configure(str(self.out), ["csv", "tensorboard"])
         if resumed:
             path, state = resumed
+            print(f"{self.out}: resuming from step {int(state['num_timesteps']):,}",
+                  file=sys.stderr)
             model = PPO.load(path / "model.zip", env=self.venv, device="cpu")
             self._restore_in_flight(model, path, state)
             self.curriculum_log.open(keep_rows=state["rows"]["curriculum"])
@@ -380,6 +403,31 @@ class Run:
             self.bar.close()
             self.venv.close()
         return float(self.last_eval["metric"])
+
+
+class CheckpointError(ConfigError):
+    """No checkpoint of a run loads: one line saying which and what to run."""
+
+
+def _loadable(path: Path) -> dict:
+    """A checkpoint folder's state, once its files are whole: ``state.pkl`` unpickles and
+    ``model.zip`` (and ``vecnormalize.pkl``, where there is one) are intact. Raises on a
+    missing folder or a truncated or damaged file."""
+    if not path.is_dir():
+        raise FileNotFoundError(f"{path.name} is missing")
+    with open(path / "state.pkl", "rb") as f:
+        state = pickle.load(f)
+    with zipfile.ZipFile(path / "model.zip") as z:
+        # a truncated model.zip may still open as the zip of the policy it stores
+        missing = {"data", "policy.pth"} - set(z.namelist())
+        bad = z.testzip()
+        if missing or bad is not None:
+            raise zipfile.BadZipFile(f"model.zip is damaged ({', '.join(sorted(missing)) or bad}"
+                                     f"{' missing' if missing else ''})")
+    if (path / "vecnormalize.pkl").exists():
+        with open(path / "vecnormalize.pkl", "rb") as f:
+            pickle.load(f)
+    return state
 
 
 def train_ppo(cfg: DictConfig, out: Path) -> float:

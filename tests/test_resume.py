@@ -50,3 +50,63 @@ def test_a_killed_run_continues_exactly(tmp_path, domain):
     assert resumed["wall_seconds"] > meta["wall_seconds"]
     for name in ("curriculum.csv", "eval.csv"):
         assert (killed / name).read_bytes() == (full / name).read_bytes(), name
+
+
+def _damage_truncate(name):
+    def damage(latest_dir, ckpt):
+        f = latest_dir / name
+        f.write_bytes(f.read_bytes()[: f.stat().st_size // 2])
+    return damage
+
+
+def _damage_pointer(latest_dir, ckpt):
+    (ckpt / "latest").write_text("step_999999999999\n")
+
+
+@pytest.mark.parametrize("damage", [_damage_truncate("state.pkl"), _damage_truncate("model.zip"),
+                                    _damage_pointer], ids=["state.pkl", "model.zip", "latest"])
+def test_a_damaged_checkpoint_falls_back_to_the_one_before(tmp_path, damage):
+    """A run stopped after its third checkpoint, the latest damaged (truncated state or
+    model, or ``latest`` naming a missing step), resumes from the one before it with one
+    line, and finishes as a run never interrupted; with every checkpoint damaged, one line
+    says so and what to run."""
+    from omegaconf import OmegaConf
+    import runner.ppo as rp
+    from runner.compose import compose
+    from runner.run import run
+    args = ["domain=gridworld", "method=friction_sampling", "budget=smoke", "seed=5",
+            "progress_bar=false", *CASES["gridworld"]]
+    full = tmp_path / "full"
+    run(compose(*args), full, quiet=True)
+    out = tmp_path / "moved" / "stopped"  # in a folder other than the one it began in
+    original, saved = rp.Run.save_checkpoint, {"n": 0}
+
+    def stop_after_third(self, model):
+        original(self, model)
+        saved["n"] += 1
+        if saved["n"] == 3:
+            raise KeyboardInterrupt
+    rp.Run.save_checkpoint = stop_after_third
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            run(compose(*args), tmp_path / "first", quiet=True)
+    finally:
+        rp.Run.save_checkpoint = original
+    out.parent.mkdir()
+    (tmp_path / "first").rename(out)
+    ckpt = out / "ckpt"
+    steps = sorted(ckpt.glob("step_*"))
+    assert len(steps) == 2  # the latest and the one before it
+    damage(steps[-1], ckpt)
+    run(compose(*args), out, quiet=True)
+    for name in ("curriculum.csv", "eval.csv"):
+        assert (out / name).read_bytes() == (full / name).read_bytes(), name
+    # every checkpoint damaged: one line, naming replace=true
+    for step in sorted(ckpt.glob("step_*")):
+        (step / "state.pkl").write_bytes(b"")
+    meta = json.loads((out / "meta.json").read_text())
+    meta["status"] = "interrupted"
+    (out / "meta.json").write_text(json.dumps(meta))
+    with pytest.raises(rp.CheckpointError, match="no checkpoint loads.*replace=true"):
+        run(compose(*args), out, quiet=True)
+    assert OmegaConf.load(out / "config.yaml").seed == 5
