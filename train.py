@@ -32,5 +32,21 @@ def main(cfg: DictConfig) -> float:
         sys.exit(2)
 
 
+def file_in_the_way(argv) -> str | None:
+    """Hydra makes ``out_dir`` before ``main`` runs: an ``out_dir=`` that names a file (or
+    lies under one) is refused here in one line, not in Hydra's traceback."""
+    for arg in argv:
+        if arg.startswith("out_dir="):
+            out = Path(arg.split("=", 1)[1].strip("'\""))
+            for place in (out, *out.parents):
+                if place.exists() and not place.is_dir():
+                    return (f"config error: out_dir={out}: {place} is a file, not a folder; "
+                            f"choose another out_dir")
+    return None
+
+
 if __name__ == "__main__":
+    if (problem := file_in_the_way(sys.argv[1:])) is not None:
+        print(problem, file=sys.stderr)
+        sys.exit(2)
     main()

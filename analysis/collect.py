@@ -19,7 +19,9 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import pandas as pd
+import yaml
 from omegaconf import OmegaConf
+from omegaconf.errors import OmegaConfBaseException
 
 import runner.methods  # noqa: F401 - each method declares the domain blocks it trains with
 from analysis.layout import BEST_SCORE
@@ -114,7 +116,15 @@ def load_run(path: Path) -> pd.DataFrame:
         raise ValueError("meta.json is half-written (not valid JSON)") from None
     if meta.get("status") != "finished":
         raise ValueError(f"not finished (status {meta.get('status')!r})")
-    cfg = OmegaConf.load(path / "config.yaml")
+    try:
+        cfg = OmegaConf.load(path / "config.yaml")
+        for key in ("domain.name", "method", "baseline.name", "progression.name", "seed",
+                    "workers", "noise.kind"):
+            if OmegaConf.select(cfg, key) is None:
+                raise ValueError(f"config.yaml lacks {key}")
+    except (yaml.YAMLError, OmegaConfBaseException, AttributeError, TypeError) as e:
+        raise ValueError(f"config.yaml is not a run's config ({type(e).__name__}: "
+                         f"{str(e).splitlines()[0] if str(e) else ''})") from None
     ev = _read_complete_csv(eval_path(path))
     search = 0
     hts_cr = (path / "hts_cr_search.csv").exists()

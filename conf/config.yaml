@@ -27,7 +27,8 @@ replace: false                  # a run folder holding another config: stop (fal
 # the run's folder name, derived from what it trains (a named method's is its name; a
 # budget's folder_suffix joins it): reporting, not identity
 method: ${method:${progression.label},${oc.select:baseline.label,${baseline.name}},${noise.kind},${workers},${domain.workers},${budget.folder_suffix}}
-out_dir: outputs/${domain.name}/${method}/seed=${seed}
+out_dir: outputs/${domain.name}/${method}/seed=${seed}   # on the command line, a folder name
+                                # with "=" in it needs quoting: 'out_dir="outputs/x/seed=7"'
 
 hydra:
   run:

@@ -37,5 +37,10 @@ def run(cfg: DictConfig, out_dir: Path, quiet: bool = False) -> float:
     """Train one run into ``out_dir`` (or resume it, or skip it when finished); returns
     the final evaluation metric."""
     validate(cfg)
+    out = Path(out_dir)
+    for place in (out, *out.parents):
+        if place.exists() and not place.is_dir():
+            raise ConfigError(f"config error: out_dir={out_dir}: {place} is a file, not a "
+                              f"folder; choose another out_dir")
     method = method_for(cfg)
-    return run_in_folder(cfg, Path(out_dir), method.train, quiet, method.pending)
+    return run_in_folder(cfg, out, method.train, quiet, method.pending)

@@ -185,10 +185,16 @@ def test_bad_run_folders_are_reported_by_name_and_skipped(tmp_path):
     broken = fake_run(tmp_path, "point_maze", "rcg", 2, [0.1], baseline="rcg")
     (broken / "meta.json").write_text('{"status": "fini')
     running = fake_run(tmp_path, "point_maze", "rcg", 3, [0.1], baseline="rcg", status="running")
+    garbage = fake_run(tmp_path, "point_maze", "rcg", 4, [0.1], baseline="rcg")
+    (garbage / "config.yaml").write_text("domain: [unclosed\n  x")
+    other = fake_run(tmp_path, "point_maze", "rcg", 5, [0.1], baseline="rcg")
+    (other / "config.yaml").write_text("lr: 0.1\n")
     df, skipped = collect(tmp_path)
     reasons = {Path(s.run).name: s.reason for s in skipped}
     assert "half-written" in reasons["seed=0"] and "missing" in reasons["seed=1"]
     assert "not valid JSON" in reasons["seed=2"] and "not finished" in reasons["seed=3"]
+    assert "not a run's config (ParserError" in reasons["seed=4"]
+    assert "lacks domain.name" in reasons["seed=5"]
     assert "rcg" not in set(df.method)
     tables.write_tables(df, skipped, tmp_path / "out", "make tables")
     md = (tmp_path / "out/tables/sota.md").read_text()

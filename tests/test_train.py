@@ -322,3 +322,12 @@ def test_a_domain_can_train_with_a_small_cnn(compose_cfg, tmp_path):
         validate(compose_cfg("ppo.features_extractor={name: big_cnn}"))
     assert str(e.value) == ("config error: ppo.features_extractor={'name': 'big_cnn'} is "
                             "invalid; allowed: null or {name: one of ['small_cnn'], ...}")
+
+
+def test_cli_out_dir_naming_a_file_is_one_line(compose_cfg, tmp_path):
+    (tmp_path / "afile").write_text("")
+    r = _cli("budget=smoke", f"out_dir={tmp_path}/afile")
+    assert r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1
+    assert "is a file, not a folder" in r.stderr
+    with pytest.raises(ConfigError, match="is a file, not a folder"):
+        run(compose_cfg("budget=smoke"), tmp_path / "afile/x")
