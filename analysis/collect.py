@@ -2,8 +2,9 @@
 step, metric). A folder with a missing or half-written file is reported by name and
 skipped; it never silently drops out of a mean. Several roots combine (``outputs/`` and
 the archive ``results/runs/``): a run found under two of them, at the same path below
-each, is one run when its commit, config and ``eval.csv`` agree, and a conflict
-otherwise (:class:`Conflict`). The same frame, saved as ``results/runs.csv``, can be
+each, is one run when its commit, config and ``eval.csv`` agree; otherwise the first
+root's copy is tabled and the other is named among the skipped runs (the default puts
+the archive first, so a local run of an archived cell never changes the tables). The same frame, saved as ``results/runs.csv``, can be
 read back with :func:`load`, so the committed aggregate rebuilds the tables and figures
 without the run folders."""
 
@@ -230,10 +231,6 @@ def _fill_display(df: pd.DataFrame) -> pd.DataFrame:
     return df
 
 
-class Conflict(Exception):
-    """One run found twice, the two copies differing."""
-
-
 def difference(a: Path, b: Path) -> str | None:
     """How two copies of a run differ (their commit, what they train with, or their
     ``eval.csv``), or None when they are the same run; the thinned logs of an archive
@@ -256,7 +253,9 @@ def difference(a: Path, b: Path) -> str | None:
 
 def collect(roots) -> tuple[pd.DataFrame, list[Skipped]]:
     """The finished runs under ``roots`` (one folder or several); a run under several
-    roots counts once, or raises :class:`Conflict` naming it."""
+    roots counts once, and where the copies are not the same run (a local run of a cell
+    the archive holds from another commit), the first root's is tabled and the other
+    named among the skipped runs."""
     roots = [Path(roots)] if isinstance(roots, (str, Path)) else [Path(r) for r in roots]
     copies: dict[Path, list] = {}  # path below its root -> [(folder, frame or error)]
     for root in roots:
@@ -275,8 +274,9 @@ def collect(roots) -> tuple[pd.DataFrame, list[Skipped]]:
         for other, _ in good[1:]:
             why = difference(good[0][0], other)
             if why:
-                raise Conflict(f"{rel} is in {good[0][0]} and {other}, and they are not "
-                               f"the same run ({why} differ); remove or rename one")
+                skipped.append(Skipped(str(other), f"not tabled: {good[0][0]} holds another "
+                                       f"run of {rel} ({why} differ), and its source comes "
+                                       "first"))
         frames.append(good[0][1])
     df = (pd.concat(frames, ignore_index=True) if frames
           else pd.DataFrame(columns=ALL_COLUMNS))
@@ -374,7 +374,7 @@ def load_for_cli(source, command: str) -> tuple[pd.DataFrame, list[Skipped]]:
     stderr, and no finished run stops the command before it writes anything."""
     try:
         df, skipped = load(source)
-    except (NoRuns, Conflict) as e:
+    except NoRuns as e:
         sys.exit(f"{command}: {e}; nothing written")
     for s in skipped:
         print(f"skipped {s.run}: {s.reason}", file=sys.stderr)
