@@ -18,6 +18,7 @@ help:  ## list the targets
 install: $(STAMP)  ## create .venv and install the project (editable) with its test extras
 
 $(STAMP): pyproject.toml constraints.txt
+	@echo "installing the project and its test extras into .venv (torch, MuJoCo, SB3: a few minutes)"
 	test -x $(PY) || python3.11 -m venv .venv || python3 -m venv .venv
 	$(PY) -m pip install -qq --upgrade pip
 	$(PY) -m pip install -qq -c constraints.txt -e '.[test]'
@@ -25,6 +26,8 @@ $(STAMP): pyproject.toml constraints.txt
 
 run: $(STAMP)  ## install if needed, then run the default experiment
 	$(PY) train.py
+	@echo "the run: outputs/gridworld/friction_sampling/seed=0 (eval.csv, curriculum.csv, meta.json);"
+	@echo "  its curves: .venv/bin/python scripts/plot_run.py outputs/gridworld/friction_sampling/seed=0"
 
 test: $(STAMP)  ## the fast test suite
 	$(PY) -m pytest -q
