@@ -24,6 +24,8 @@ LIFECYCLE = ("runner/__init__.py", "runner/folder.py", "runner/identity.py", "ru
 # the instruction sets whose kernels torch and numpy pick between (reproducibility across machines)
 CPU_FLAGS = ("sse4_2", "avx", "avx2", "fma", "f16c", "avx512f", "avx512bw", "avx512vl",
              "avx512_vnni", "avx512_bf16", "amx_tile", "amx_bf16", "amx_int8")
+KERNEL_ENV = ("ATEN_CPU_CAPABILITY", "ONEDNN_MAX_CPU_ISA", "DNNL_MAX_CPU_ISA", "MKL_CBWR",
+              "OMP_NUM_THREADS", "MKL_NUM_THREADS")
 PACKAGES = ("numpy", "scipy", "torch", "stable-baselines3", "gymnasium", "gymnasium-robotics",
             "mujoco", "dm-control", "hydra-core", "omegaconf", "pandas")
 
@@ -137,6 +139,8 @@ def machine() -> dict:
     info["torch"] = {"cpu_capability": torch.backends.cpu.get_cpu_capability(),
                      "mkldnn": torch.backends.mkldnn.is_available(),
                      "deterministic": torch.are_deterministic_algorithms_enabled()}
+    # the variables that cap the instruction sets torch's and oneDNN's kernels use
+    info["env"] = {k: os.environ[k] for k in KERNEL_ENV if k in os.environ}
     return info
 
 

@@ -6,7 +6,9 @@
     diff before.txt after.txt                                        # nothing: unchanged
 
 Every domain with friction, and the grid world and point maze with every other method
-(RCG, HTS-CR, noise, one worker), each a few thousand steps with two evaluations.
+(RCG, HTS-CR, noise, one worker), each a few thousand steps with two evaluations; then
+predator-prey for 100k steps (``LONG``), which two machines whose CNN kernels differ do
+not reproduce alike (``scripts/kernel_check.py``).
 """
 
 from __future__ import annotations
@@ -26,6 +28,10 @@ MATRIX = [
     ("point_maze", "method=exponential workers=1"),
     ("gridworld", "method=hts_cr"),
 ]
+# runs of their own length: predator-prey's CNN long enough for runs on two machines whose
+# kernels differ (scripts/kernel_check.py) to part (100k steps: two evaluations past the
+# first, where an archived run and a rerun elsewhere first differed)
+LONG = [("predator_prey", "method=friction_sampling eval_every=51200", 102400)]
 
 
 def digest(path: Path) -> str:
@@ -40,10 +46,10 @@ def main(argv=None) -> None:
     from analysis.collect import eval_path, run_file
     from runner.compose import compose
     from runner.run import run
-    for domain, overrides in MATRIX:
+    for domain, overrides, steps in [(d, o, None) for d, o in MATRIX] + LONG:
         extra = overrides.split()
         # HTS-CR's search spends 10 runs: keep it a few seconds
-        steps = args.steps // 2 if "method=hts_cr" in extra else args.steps
+        steps = steps or (args.steps // 2 if "method=hts_cr" in extra else args.steps)
         cfg = compose(f"domain={domain}", *extra, "budget=smoke", f"total_steps={steps}",
                       "progress_bar=false", "seed=3")
         out = args.out / domain / "_".join(o.replace("=", "-") for o in extra)
