@@ -17,6 +17,22 @@ from pathlib import Path
 
 os.environ.setdefault("MUJOCO_GL", "disable")  # nothing renders on a headless machine
 
+
+def _quiet_imports() -> None:
+    """What the MuJoCo stack prints on import says nothing about a run: gymnasium-
+    robotics' notice about its Adroit hand envs (not used here) and dm_control's absl
+    INFO lines on the MuJoCo version and the GL backend. Warnings still show."""
+    import logging
+    logging.getLogger("absl").setLevel(logging.WARNING)
+    try:
+        from farama_notifications import notifications
+    except ImportError:
+        return
+    notifications.pop("gymnasium_robotics", None)
+
+
+_quiet_imports()
+
 from envs._task import BatchPolicy, play, pool_key  # noqa: E402, F401 (BatchPolicy: public)
 
 # name -> (module, constructor, fixed keyword arguments); the module's ``evaluate`` is

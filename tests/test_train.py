@@ -331,3 +331,9 @@ def test_cli_out_dir_naming_a_file_is_one_line(compose_cfg, tmp_path):
     assert "is a file, not a folder" in r.stderr
     with pytest.raises(ConfigError, match="is a file, not a folder"):
         run(compose_cfg("budget=smoke"), tmp_path / "afile/x")
+
+
+def test_a_maze_run_starts_without_the_mujoco_stacks_notices(tmp_path):
+    r = _cli("domain=point_maze", "budget=smoke", f"out_dir={tmp_path}/run")
+    assert r.returncode == 0, r.stderr[-2000:]
+    assert "Adroit" not in r.stderr and "[absl]" not in r.stderr + r.stdout
