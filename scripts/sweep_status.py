@@ -87,10 +87,10 @@ def expand(overrides: list[str]) -> list[list[str]]:
     return [fixed + list(combo) for combo in itertools.product(*axes)]
 
 
-def planned(plans: list[Path]) -> list[tuple[Path, str | None, float]]:
+def planned(plans: list[Path]) -> list[tuple[Path, str | None, float, object]]:
     """Every run the plans name, once: its folder below ``outputs/``, why its method
-    does not apply to its domain (``None`` where it does; the sweep skips it otherwise)
-    and its env steps in budgets T (HTS-CR's ``budget_multiplier``, else 1)."""
+    does not apply to its domain (``None`` where it does; the sweep skips it otherwise),
+    its env steps in budgets T (HTS-CR's ``budget_multiplier``, else 1) and its config."""
     from runner.compose import compose_all
     from runner.methods import METHODS
     runs = [run for p in plans for line in plan_lines(p) for run in expand(line)]
@@ -100,7 +100,7 @@ def planned(plans: list[Path]) -> list[tuple[Path, str | None, float]]:
         if rel not in seen:
             seen.add(rel)
             out.append((rel, METHODS[cfg.baseline.name].applies(cfg.domain),
-                        float(OmegaConf.select(cfg, "baseline.budget_multiplier") or 1)))
+                        float(OmegaConf.select(cfg, "baseline.budget_multiplier") or 1), cfg))
     return out
 
 
@@ -117,6 +117,8 @@ def progress(folder: Path, meta: dict, scale: float = 1.0) -> tuple[str, float]:
     spent)."""
     total = float(meta.get("total_steps") or 0)
     search = folder / "hts_cr_search.csv"
+    if meta.get("status") == "pending":  # its search done, its final run (1 T) to train
+        return "final run to train", 1.0 / scale
     if search.exists():
         import pandas as pd
         scores = pd.read_csv(search)
@@ -130,13 +132,19 @@ def progress(folder: Path, meta: dict, scale: float = 1.0) -> tuple[str, float]:
     return str(meta.get("status")), 1.0
 
 
-def state(rel: Path, roots) -> tuple[str, dict | None, Path | None]:
-    """``done`` where any root holds the run finished, else ``started`` where one holds
-    its folder, else ``todo``; with that copy's meta and folder."""
+def state(rel: Path, roots, cfg=None) -> tuple[str, dict | None, Path | None]:
+    """``done`` where any root holds the run finished (and, given its ``cfg``, its method
+    has nothing pending there: an HTS-CR run's final run of today's phases), else
+    ``started`` where one holds its folder, else ``todo``; with that copy's meta and
+    folder."""
+    from runner.methods import METHODS
     found = []
     for root in roots:
         meta = _read_meta(Path(root) / rel)
         if meta is not None:
+            pending = cfg is not None and METHODS[cfg.baseline.name].pending
+            if meta.get("status") == "finished" and pending and pending(cfg, Path(root) / rel):
+                meta = {**meta, "status": "pending"}
             if meta.get("status") == "finished":
                 return "done", meta, Path(root) / rel
             found.append((meta, Path(root) / rel))
@@ -173,8 +181,8 @@ def _cells(entries) -> dict[tuple[str, str], Cell]:
 
 def status(plans: list[Path], roots=ROOTS) -> dict[tuple[str, str], Cell]:
     """Per (domain, method) of the plans, where its runs stand."""
-    return _cells((rel, scale, state(rel, roots))
-                  for rel, not_applicable, scale in planned(plans) if not_applicable is None)
+    return _cells((rel, scale, state(rel, roots, cfg))
+                  for rel, not_applicable, scale, cfg in planned(plans) if not_applicable is None)
 
 
 def found(roots=ROOTS) -> dict[tuple[str, str], Cell]:
@@ -248,11 +256,11 @@ def report(plans: list[Path], roots=ROOTS) -> str:
     """Every plan's table, then all of them together (a run two plans name counts
     once). A domain's cost per budget comes from every plan's finished runs, so an
     ablation's new cells are costed from the comparison's."""
-    runs = {p: [(rel, scale) for rel, not_applicable, scale in planned([p])
+    runs = {p: [(rel, scale, cfg) for rel, not_applicable, scale, cfg in planned([p])
                 if not_applicable is None] for p in plans}
-    unique = dict(run for r in runs.values() for run in r)
-    states = {rel: state(rel, roots) for rel in unique}   # each run's folders read once
-    overall = _cells((rel, scale, states[rel]) for rel, scale in unique.items())
+    unique = {rel: (scale, cfg) for r in runs.values() for rel, scale, cfg in r}
+    states = {rel: state(rel, roots, cfg) for rel, (_, cfg) in unique.items()}  # read once
+    overall = _cells((rel, scale, states[rel]) for rel, (scale, _) in unique.items())
     per_budget = _per_budget(overall)
     parts = ["# Where the sweeps stand\n",
              f"Written by `make status` (`scripts/sweep_status.py`) at {now()} from the run "
@@ -261,7 +269,7 @@ def report(plans: list[Path], roots=ROOTS) -> str:
     for p in plans:
         name = p.resolve().relative_to(REPO) if p.resolve().is_relative_to(REPO) else p
         parts += [f"## {p.stem} (`{name}`)\n",
-                  table(_cells((rel, scale, states[rel]) for rel, scale in runs[p]),
+                  table(_cells((rel, scale, states[rel]) for rel, scale, _ in runs[p]),
                         per_budget) + "\n"]
     parts += ["## All plans\n", summary(overall, per_budget)]
     return "\n".join(parts)
