@@ -66,10 +66,12 @@ class Split:
     @classmethod
     def from_config(cls, cfg: DictConfig) -> "Split":
         b, total = cfg.baseline, int(cfg.total_steps)
-        k = float(b.get("score_scale", 1))
+        k = int(b.get("score_scale", 1))   # a whole number of times a score's phases
+        if k < 1 or k != b.get("score_scale", 1):
+            raise ValueError(f"baseline.score_scale={b.get('score_scale')!r}: an integer >= 1")
         final = math.ceil(total / rollout_steps(cfg)) * rollout_steps(cfg)
-        return cls(total=total, source_steps=max(1, int(k * b.source_fraction * total)),
-                   target_steps=max(1, int(k * b.target_fraction * total)),
+        return cls(total=total, source_steps=k * max(1, int(b.source_fraction * total)),
+                   target_steps=k * max(1, int(b.target_fraction * total)),
                    runs=int(b.runs_per_evaluation),
                    rollout=rollout_steps(cfg),
                    budget=final + int(k * (float(b.budget_multiplier) * total - final)),

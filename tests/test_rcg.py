@@ -330,3 +330,21 @@ def test_hts_cr_final_run_of_other_phases_is_retrained_alone(compose_cfg, tmp_pa
     run(new, out)
     assert calls["n"] == 2 and (out / "final.fixed/eval.csv").exists()
     assert not (out / "eval.csv").exists() and (out / "final/eval.csv").exists()
+
+
+def test_hts_cr_scores_scaled_five_times_score_the_same_curricula(compose_cfg, capsys):
+    """The other reading of "10 times": every score's phases and the search's budget five
+    times over, the final run's phases (a score's proportions) unchanged."""
+    from runner.hts_cr_plan import main
+    one = compose_cfg("domain=gridworld", "method=hts_cr", "budget=quick")
+    five = compose_cfg("domain=gridworld", "method=hts_cr_scores_x5", "budget=quick")
+    assert five.method == "hts_cr_scores_x5"
+    a, b = Split.from_config(one), Split.from_config(five)
+    assert b.source_steps == 5 * a.source_steps and b.target_steps == 5 * a.target_steps
+    assert b.search_budget == 5 * a.search_budget and b.final_cost == a.final_cost
+    assert all(abs(b.final_split(L)[0] - a.final_split(L)[0]) <= 1 for L in (2, 3, 4))
+    pa, pb = plan(one), plan(five)
+    assert pa["pairs"] == pb["pairs"] == 12 and abs(pa["scored"] - pb["scored"]) <= 1
+    line = main(["domain=gridworld", "method=hts_cr_scores_x5"])
+    final = capsys.readouterr().out.splitlines()[-2]
+    assert final.startswith("hts_cr final: L=2 source=") and line.startswith("hts_cr plan:")
