@@ -22,8 +22,11 @@ from scipy.stats import truncnorm
 from curriculum._check import one_of
 
 NOISE_KINDS = ("none", "local", "global", "random")
-# the parameters each kind takes; their values live in conf/noise/<kind>.yaml
+# the parameters each kind takes, and their values in the runs (conf/noise/<kind>.yaml
+# holds the same, tested), the defaults of make_noise
 PARAMS = {"none": (), "local": ("n", "sigma"), "global": ("n", "sigma"), "random": ("n",)}
+DEFAULTS = {"none": {}, "local": {"n": 40, "sigma": 1.0}, "global": {"n": 4, "sigma": 1.0},
+            "random": {"n": 8}}
 
 
 class Noise:
@@ -66,11 +69,12 @@ def _random(rng, n: int):
 
 def make_noise(kind: str = "none", seed=None, **params) -> Noise:
     """Build a noise function of the given kind, with its own seeded generator:
-    ``make_noise("local", seed, n=40, sigma=1.0)``, ``make_noise("random", seed, n=8)``
-    (the runs' values, ``conf/noise/<kind>.yaml``)."""
+    ``make_noise("local", seed)`` with the runs' values (:data:`DEFAULTS`), or
+    ``make_noise("local", seed, n=40, sigma=1.0)``, ``make_noise("random", seed, n=8)``."""
     one_of("noise kind", kind, NOISE_KINDS)
-    if set(params) != set(PARAMS[kind]):
+    if not set(params) <= set(PARAMS[kind]):
         raise ValueError(f"noise {kind!r} takes {list(PARAMS[kind])}, got {sorted(params)}")
+    params = {**DEFAULTS[kind], **params}
     if kind == "none":
         return Noise("none")
     p = params

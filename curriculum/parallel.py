@@ -20,7 +20,11 @@ def area_above_diagonal(s: float) -> float:
     return -1.0 / math.expm1(-1.0 / s) - s - 0.5
 
 
-def exponential_slopes(n_workers: int, s_min: float, s_max: float) -> list[float]:
+# the slopes' range in the runs (conf/progression/exponential.yaml holds the same, tested)
+S_MIN, S_MAX = 0.2, 2.0
+
+
+def exponential_slopes(n_workers: int, s_min: float = S_MIN, s_max: float = S_MAX) -> list[float]:
     """Slopes of the workers' exponential progressions.
 
     The ends go to two workers; the rest are spaced evenly in ``D(s)``, the area between

@@ -166,4 +166,7 @@ def noise_for(cfg: DictConfig):
     if kind == "none":
         return None
     params = {k: v for k, v in OmegaConf.to_container(cfg.noise).items() if k != "kind"}
+    from curriculum.noise import PARAMS
+    if set(params) != set(PARAMS.get(kind, params)):  # a run spells every value out
+        raise ValueError(f"noise {kind!r} takes {list(PARAMS[kind])}, got {sorted(params)}")
     return make_noise(kind, seeds(cfg.seed, int(cfg.workers))["noise"], **params)

@@ -76,8 +76,10 @@ def test_noise_bad_kind_and_parameters():
     assert str(e.value) == ("noise kind must be one of ['global', 'local', 'none', "
                             "'random'], got 'pink'")
     with pytest.raises(ValueError) as e:
-        make_noise("local", 0, n=40)
-    assert str(e.value) == "noise 'local' takes ['n', 'sigma'], got ['n']"
+        make_noise("local", 0, n=40, width=2)
+    assert str(e.value) == "noise 'local' takes ['n', 'sigma'], got ['n', 'width']"
+    # a value left out takes the runs' own
+    assert make_noise("local", 0, n=40)(0.3) == make_noise("local", 0)(0.3)
 
 
 def test_exponential_slopes_match_spec():
@@ -127,3 +129,26 @@ def test_performance_functions():
         get_performance("reward")
     assert str(e.value) == ("performance must be one of ['clipped_return', 'length', "
                             "'return', 'success'], got 'reward'")
+
+
+def test_the_librarys_defaults_are_the_runs_values():
+    """make_noise and exponential_slopes default to what the config files give the runs."""
+    from omegaconf import OmegaConf
+    from curriculum.noise import DEFAULTS
+    from curriculum.parallel import S_MAX, S_MIN
+    from tests.conftest import REPO
+    for kind in ("local", "global", "random"):
+        conf = OmegaConf.to_container(OmegaConf.load(REPO / f"conf/noise/{kind}.yaml"))
+        assert {k: v for k, v in conf.items() if k != "kind"} == DEFAULTS[kind]
+    exp = OmegaConf.load(REPO / "conf/progression/exponential.yaml")
+    assert (exp.s_min, exp.s_max) == (S_MIN, S_MAX)
+
+
+def test_every_public_name_is_at_the_root_and_the_wrapper_loads_lazily():
+    import subprocess
+    import sys
+    code = ("import sys, curriculum; assert 'gymnasium' not in sys.modules; "
+            "assert all(hasattr(curriculum, n) for n in curriculum.__all__); "
+            "assert 'gymnasium' in sys.modules; print(len(curriculum.__all__))")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
