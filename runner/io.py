@@ -11,6 +11,7 @@ import os
 import platform
 import socket
 import subprocess
+import sys
 from datetime import datetime, timezone
 from importlib import metadata
 from pathlib import Path
@@ -70,6 +71,10 @@ class CsvLog:
                 self.fields = next(csv.reader(lines[:1]))
             body = lines[1:1 + keep_rows]
             self.rows = len(body)
+            if self.rows < keep_rows:
+                print(f"{self.path}: {keep_rows - self.rows} of the {keep_rows} rows its "
+                      f"checkpoint counted are missing or damaged; the run goes on without "
+                      f"them", file=sys.stderr)
             write_atomic(self.path, "".join(lines[:1] + body) if lines else self._header())
         else:
             write_atomic(self.path, self._header())

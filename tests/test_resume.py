@@ -110,3 +110,17 @@ def test_a_damaged_checkpoint_falls_back_to_the_one_before(tmp_path, damage):
     with pytest.raises(rp.CheckpointError, match="no checkpoint loads.*replace=true"):
         run(compose(*args), out, quiet=True)
     assert OmegaConf.load(out / "config.yaml").seed == 5
+
+
+def test_a_counted_row_damaged_on_disk_is_said_in_one_line(tmp_path, capsys):
+    from runner.io import CsvLog
+    log = CsvLog(tmp_path / "eval.csv", ["step", "metric"]).open()
+    log.append([{"step": k, "metric": 0.5} for k in range(3)])
+    text = (tmp_path / "eval.csv").read_text()
+    (tmp_path / "eval.csv").write_text(text[:-4])          # the third row cut mid-line
+    again = CsvLog(tmp_path / "eval.csv", None).open(keep_rows=3)
+    assert again.rows == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "1 of the 3 rows its checkpoint counted are missing" in err[0]
+    again.append([{"step": 2, "metric": 0.5}])
+    assert (tmp_path / "eval.csv").read_text() == text
