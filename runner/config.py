@@ -5,6 +5,10 @@ runtime, so tests and notebooks call it directly."""
 
 from __future__ import annotations
 
+import difflib
+import functools
+from pathlib import Path
+
 import numpy as np
 from omegaconf import DictConfig, OmegaConf
 
@@ -53,9 +57,25 @@ def _fail(key, value, allowed) -> None:
     raise ConfigError(f"config error: {key}={value!r} is invalid; allowed: {allowed}")
 
 
+@functools.lru_cache(maxsize=1)
+def known_keys() -> frozenset:
+    """The top-level keys a run's config may hold: ``conf/config.yaml``'s own and its
+    defaults' groups (an experiment file sets these, it adds none)."""
+    base = OmegaConf.load(Path(__file__).resolve().parents[1] / "conf" / "config.yaml")
+    groups = {next(iter(d)) if isinstance(d, dict) else d
+              for d in OmegaConf.to_container(base.defaults)}
+    return frozenset({*base.keys(), *groups} - {"defaults", "hydra", "_self_"})
+
+
 def validate(cfg: DictConfig) -> None:
     """Stop at start-up, before any env is built, with one clear line."""
     from envs import DOMAINS, register_from_config
+    unknown = sorted(set(cfg.keys()) - known_keys())
+    if unknown:
+        near = difflib.get_close_matches(unknown[0], sorted(known_keys()), n=1)
+        raise ConfigError(f"config error: {unknown[0]!r} is not a key of the config"
+                          + (f"; did you mean {near[0]!r}?" if near else "")
+                          + " (a group is chosen without +: progression=friction)")
     try:
         register_from_config(cfg.domain)
     except (ValueError, ImportError, AttributeError) as e:

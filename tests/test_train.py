@@ -181,6 +181,9 @@ def test_interrupted_run_resumes_without_gaps_or_duplicates(compose_cfg, tmp_pat
      "domain.initial_performance (0.0)"),
     ("noise=local ~noise.sigma",
      "config error: noise=local: noise 'local' takes ['n', 'sigma'], got ['n']"),
+    ("+progresion=friction",
+     "config error: 'progresion' is not a key of the config; did you mean 'progression'? "
+     "(a group is chosen without +: progression=friction)"),
     ("progression.name=cosine",
      "config error: progression.name='cosine' is invalid; allowed: ['alp_gmm', "
      "'exponential', 'friction', 'linear', 'none', 'schedule', 'spdl', 'uniform']"),
