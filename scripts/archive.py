@@ -126,6 +126,8 @@ def archive(src: Path, dst: Path, legacy_to: Path | None = None) -> dict:
         hts_cr = (run / "hts_cr_search.csv").exists()
         if status != "finished" and not hts_cr:
             continue
+        if status != "finished" and _status(dst / rel) == "finished":
+            continue   # a finished archived run entered again (a new final run): kept till done
         if status == "finished" and _archived(run, dst / rel):
             counts["unchanged"] += 1
             continue
