@@ -8,7 +8,8 @@ export MUJOCO_GL ?= disable
 # committed aggregate results/runs.csv where neither is there; or folders / a runs.csv
 RUNS    ?=
 # every archived run's traces (the shell's glob: after `make archive` has copied the new runs)
-TRACES   = $(PY) scripts/run_traces.py results/runs/*/*/seed=* --out results/traces.csv
+TRACES   = $(PY) scripts/run_traces.py results/runs/*/*/seed=* --out results/traces.csv \
+           && $(PY) scripts/hts_cr_report.py results/runs/*/hts_cr*/seed=* --out results/hts_cr
 # the sweep plans `make status` reports on, the comparison first
 PLANS   := results/plans/table_sota.txt $(filter-out results/plans/table_sota.txt,$(sort $(wildcard results/plans/*.txt)))
 
@@ -53,7 +54,7 @@ archive: $(STAMP)  ## copy finished runs' small files (and unfinished HTS-CR sea
 restore: $(STAMP)  ## on a fresh machine: bring results/runs/ back into outputs/, so sweeps skip and continue
 	$(PY) scripts/archive.py --restore
 
-traces: $(STAMP)  ## every archived run's peak, end, c and performance by quarter, target episodes and wall time, into results/traces.csv
+traces: $(STAMP)  ## every archived run's peak, end, c and performance by quarter, target episodes and wall time (results/traces.csv); HTS-CR's scores, final runs and phases (results/hts_cr_*.csv)
 	$(TRACES)
 
 plans: $(STAMP)  ## each table's sweeps (results/plans/, conf/experiment/table_*.yaml) from its spec in analysis/layout.py

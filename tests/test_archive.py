@@ -173,6 +173,17 @@ def test_the_committed_traces_are_what_the_archive_gives(tmp_path):
     assert (tmp_path / "traces.csv").read_text() == (REPO / "results" / "traces.csv").read_text()
 
 
+def test_the_committed_hts_cr_report_is_what_the_archive_gives(tmp_path, monkeypatch):
+    """``results/hts_cr_finals.csv`` and ``_phases.csv`` are generated (``make traces``)."""
+    from scripts.hts_cr_report import main
+    monkeypatch.chdir(REPO)
+    main([*sorted(str(p) for p in Path("results/runs").glob("*/hts_cr*/seed=*")),
+          "--out", str(tmp_path / "hts_cr")])
+    for name in ("finals", "phases"):
+        got = (tmp_path / f"hts_cr_{name}.csv").read_text()
+        assert got == (REPO / f"results/hts_cr_{name}.csv").read_text(), f"{name}: make traces"
+
+
 def test_the_committed_tables_are_regenerated_from_the_committed_archive(tmp_path, monkeypatch):
     """``make tables`` from results/runs/ alone (a fresh clone) gives the committed
     results/runs.csv, byte for byte, so it leaves the tree clean, and the committed
