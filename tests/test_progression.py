@@ -124,7 +124,11 @@ def test_performance_drop_raises_speed(perfs, drop):
     oldest = f.window[0]
     before = f.speed
     f.update(oldest - drop)
-    assert f.speed > before or before == 1.0
+    # the speed rises by m g x drop / interval (m g = 1 / (target - initial) = 0.5),
+    # clipped at its start value 1
+    assert f.speed == pytest.approx(min(1.0, before + 0.5 * drop / 5), abs=1e-12)
+    if before < 1.0 - 0.5 * drop / 5:
+        assert f.speed > before
 
 
 @given(perf_seq)

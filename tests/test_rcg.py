@@ -127,8 +127,10 @@ def test_rcg_refuses_domains_with_an_opponent(compose_cfg, tmp_path, domain):
 @pytest.mark.parametrize("domain", ["gridworld", "point_maze", "directional_point_maze",
                                     "ant_maze"])
 def test_rcg_applies_where_the_env_offers_start_states(compose_cfg, domain):
+    from runner.methods import METHODS
     from runner.run import method_for
-    assert method_for(compose_cfg(f"domain={domain}", "baseline=rcg")).train is not None
+    cfg = compose_cfg(f"domain={domain}", "baseline=rcg")
+    assert method_for(cfg) is METHODS["rcg"] and METHODS["rcg"].applies(cfg.domain) is None
 
 
 @pytest.mark.parametrize("domain", ["gridworld", "point_maze"])
