@@ -34,45 +34,60 @@ def _save(fig, out: Path, stem: str, dpi: int = 120) -> list[Path]:
     return paths
 
 
-def learning_curves(df, name: str, spec: dict, out: Path) -> list[Path]:
+CAPTION = ("Lines: the mean evaluation over seeds (seed count in the legend); bands: its 95% "
+           "Student-t interval. HTS-CR: its final run dashed (a run of the chosen curriculum "
+           "over T, its sources first, so its target phase starts late), its search's best "
+           "score dotted across (the level HTS-CR reports of itself).")
+
+
+def learning_curves(df, name: str, spec: dict, out: Path, columns: int = 3) -> list[Path]:
+    """One panel per domain in a grid of ``columns``, one legend for all of them below
+    the panels, and a caption saying what the lines, bands and dashes are."""
     spec = resolve(df, spec)
     methods = dict(spec["rows"])
     domains = [d for d in spec["domains"] if not df[(df.domain == d) & df.method.isin(methods)].empty]
     if not domains:
         domains = spec["domains"][:1]
-    fig, axes = plt.subplots(1, len(domains), figsize=(4.2 * len(domains), 3.4),
+    cols = min(columns, len(domains))
+    rows = -(-len(domains) // cols)
+    fig, axes = plt.subplots(rows, cols, figsize=(4.4 * cols, 3.3 * rows + 1.3),
                              squeeze=False, constrained_layout=True)
-    for ax, domain in zip(axes[0], domains):
+    handles = {}
+    for ax, domain in zip(axes.flat, domains):
         info = domain_info(df, domain)
         k = scale_of(info)
         for i, (method, label) in enumerate(spec["rows"]):
             sub = df[(df.domain == domain) & (df.method == method)]
             if sub.empty:
                 continue
-            color = f"C{i}"
+            color = f"C{i % 10}"
             if method.endswith(BEST_SCORE):
                 # HTS-CR's best score, a level (the paper's dashed line), dotted across
                 level, _, n, _ = final_performance(sub)
-                ax.axhline(level * k, color=color, ls=":", lw=1, label=f"{label} ({n})")
+                handles[label] = ax.axhline(level * k, color=color, ls=":", lw=1.2)
                 continue
             table = curves(sub) * k
             # HTS-CR's final run, dashed
             hts = bool((sub.baseline == "hts_cr").all())
             stats = np.array([mean_ci(row.to_numpy()) for _, row in table.iterrows()])
             mean, hw = stats[:, 0], np.nan_to_num(stats[:, 1])
-            ax.plot(table.index, mean, color=color, ls="--" if hts else "-",
-                    label=f"{label} ({table.shape[1]})")
+            handles[label], = ax.plot(table.index, mean, color=color, ls="--" if hts else "-")
             lo, hi = mean - hw, mean + hw
             if k == 100:  # a rate: the band stays within 0-100%
                 lo, hi = np.clip(lo, 0, 100), np.clip(hi, 0, 100)
             ax.fill_between(table.index, lo, hi, color=color, alpha=0.2, lw=0)
-        ax.set(title=info["domain_label"], xlabel="env steps",
-               ylabel=f"{info['metric_name']} ({info['unit']})")
-        if ax.get_legend_handles_labels()[0]:
-            ax.legend(fontsize=7)
-        else:
+        seeds = {m: df[(df.domain == domain) & (df.method == m)].seed.nunique() for m in methods}
+        shown = sorted({n for n in seeds.values() if n})
+        ax.set(title=f"{info['domain_label']} ({'/'.join(map(str, shown)) or 0} seeds)",
+               xlabel="env steps", ylabel=f"{info['metric_name']} ({info['unit']})")
+        if not ax.has_data():
             ax.text(0.5, 0.5, "no runs yet", ha="center", va="center", transform=ax.transAxes)
-    fig.suptitle(spec["title"], fontsize=10)
+    for ax in list(axes.flat)[len(domains):]:
+        ax.set_visible(False)
+    if handles:
+        fig.legend(list(handles.values()), list(handles), loc="outside lower center",
+                   ncol=min(len(handles), 5), fontsize=8, frameon=False)
+    fig.suptitle(f"{spec['title']}\n{CAPTION}", fontsize=8, wrap=True)
     return _save(fig, out, f"curves_{name}")
 
 

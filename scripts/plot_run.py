@@ -35,7 +35,10 @@ def sampling_heatmap(cur: pd.DataFrame, worker: int, bins: int = 40, c_bins: int
     return np.divide(h, totals, out=np.zeros_like(h), where=totals > 0).T, edges, c_edges
 
 
-def plot_run(run: Path, out: Path | None = None, window: int = 50) -> Path:
+def plot_run(run: Path, out: Path | None = None, window: int = 50,
+             until: int | None = None, log_x: bool = False) -> Path:
+    """The run's figure; ``until`` (env steps) zooms on the start of training, ``log_x``
+    spreads it on a log axis."""
     from analysis.collect import DEFAULT_SOURCES, run_file, twin
     run = Path(run)
     log = run_file(run, "curriculum.csv")
@@ -43,6 +46,9 @@ def plot_run(run: Path, out: Path | None = None, window: int = 50) -> Path:
         raise SystemExit(f"{run}: no curriculum.csv (or archived curriculum.csv.gz)")
     cur = pd.read_csv(log)
     ev = pd.read_csv(run_file(run, "eval.csv")) if run_file(run, "eval.csv") else None
+    if until is not None:
+        cur = cur[cur.step <= until]
+        ev = ev[ev.step <= until] if ev is not None else None
     teacher = run_file(run, "teacher.csv") is not None
     workers = sorted(cur.worker.unique())
     rows = 3 + (len(workers) if teacher else 0)
@@ -68,6 +74,8 @@ def plot_run(run: Path, out: Path | None = None, window: int = 50) -> Path:
             ax.pcolormesh(edges, c_edges, density, cmap="viridis", vmin=0, shading="flat")
             ax.set(ylabel=f"worker {w}: c drawn")
         axes[-1].set(xlabel="env steps")
+    if log_x:
+        axes[-1].set_xscale("symlog", linthresh=max(1000, int(cur.step.min() or 1)))
     if out is None:
         here = twin(log.parent, *reversed(DEFAULT_SOURCES)) or log.parent
         here.mkdir(parents=True, exist_ok=True)
@@ -83,8 +91,10 @@ def main(argv=None):
     ap.add_argument("run", type=Path)
     ap.add_argument("--out", type=Path)
     ap.add_argument("--window", type=int, default=50)
+    ap.add_argument("--until", type=int, help="env steps: draw training up to here only")
+    ap.add_argument("--log-x", action="store_true", help="a log step axis (the start spread out)")
     args = ap.parse_args(argv)
-    print(f"wrote {plot_run(args.run, args.out, args.window)}")
+    print(f"wrote {plot_run(args.run, args.out, args.window, args.until, args.log_x)}")
 
 
 if __name__ == "__main__":
