@@ -17,6 +17,8 @@ from curriculum.progression import (FORMULATIONS, Constant, Exponential, Frictio
                                     register)
 from curriculum.teachers import ALPGMM, SPDL, SharedTeacher, Teacher  # registers alp_gmm, spdl
 
+from curriculum.vector import env_fns, worker_progressions, worker_seeds
+
 _LAZY = {"CurriculumWrapper": "curriculum.wrapper", "TaskSource": "curriculum.wrapper"}
 
 
@@ -31,6 +33,7 @@ __all__ = [
     "ALPGMM", "SPDL", "Constant", "CurriculumWrapper", "Episode", "Exponential",
     "FORMULATIONS", "Friction", "Interpolate", "Linear", "Mapping", "NOISE_KINDS", "Noise",
     "PERFORMANCE", "Progression", "Schedule", "SharedTeacher", "Switch", "TaskSource",
-    "Teacher", "Uniform", "area_above_diagonal", "default_ratio", "exponential_slopes",
-    "friction_intervals", "get_performance", "make_noise", "make_progression", "register",
+    "Teacher", "Uniform", "area_above_diagonal", "default_ratio", "env_fns",
+    "exponential_slopes", "friction_intervals", "get_performance", "make_noise",
+    "make_progression", "register", "worker_progressions", "worker_seeds",
 ]

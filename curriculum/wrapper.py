@@ -17,6 +17,7 @@ wrapper then asks it for each episode's task and still logs, measures and counts
 from __future__ import annotations
 
 import pickle
+import weakref
 from typing import Protocol, runtime_checkable
 
 import gymnasium as gym
@@ -41,12 +42,23 @@ class TaskSource(Protocol):
         ...
 
 
+# id(progression) -> the live wrapper that holds it (a progression drives one worker)
+_HOLDERS: "weakref.WeakValueDictionary[int, CurriculumWrapper]" = weakref.WeakValueDictionary()
+
+
 class CurriculumWrapper(gym.Wrapper):
     def __init__(self, env: gym.Env, progression: Progression, mapping, performance,
                  noise=None, task_source: TaskSource | None = None):
         super().__init__(env)
         if not hasattr(env.unwrapped, "set_task"):
             raise ValueError(f"{env.unwrapped!r} has no set_task(params); cannot hold a curriculum")
+        holder = _HOLDERS.get(id(progression))
+        if holder is not None and holder.progression is progression:
+            raise ValueError(
+                "this progression already drives another CurriculumWrapper: each worker needs "
+                "its own (curriculum.worker_progressions builds them, spread and seeded apart; "
+                "curriculum.env_fns, a vectorised env's workers)")
+        _HOLDERS[id(progression)] = self
         self.progression = progression
         self.mapping = mapping
         self.performance = get_performance(performance) if isinstance(performance, str) else performance
@@ -92,6 +104,14 @@ class CurriculumWrapper(gym.Wrapper):
                                   "length": self._len, "step": self.t,
                                   "episode": self.episodes}
         return obs, reward, terminated, truncated, info
+
+    @property
+    def complexity(self) -> float | None:
+        """The complexity of the episode under way (the last one drawn; None before the
+        first reset), read without drawing: asking the progression itself
+        (``progression.complexity(t)``) draws anew under friction's sampling formulation
+        and moves the curriculum's random stream."""
+        return self._applied.get("complexity")
 
     def progression_summary(self) -> dict:
         """The progression's ``summary()`` (a teacher's state), for the run's log."""

@@ -86,3 +86,82 @@ def test_env_without_set_task_rejected():
     with pytest.raises(ValueError, match=r"CartPoleEnv object at .* has no set_task\(params\); "
                        r"cannot hold a curriculum$"):
         CurriculumWrapper(gym.make("CartPole-v1"), Linear(10), lambda c: {}, "return")
+
+
+MAPPING = Mapping({"length": Interpolate(1.0, 20.0)})
+
+
+def test_a_progression_driving_another_wrapper_is_refused_naming_the_helpers():
+    """SB3's make_vec_env with one progression in wrapper_kwargs hands every worker the
+    same object: refused, so the per-worker progressions never collapse silently."""
+    from stable_baselines3.common.env_util import make_vec_env
+    shared = Friction(5, 10.0, 0.0)
+    with pytest.raises(ValueError, match="already drives another CurriculumWrapper.*"
+                                         "worker_progressions"):
+        make_vec_env(Corridor, n_envs=2, wrapper_class=CurriculumWrapper,
+                     wrapper_kwargs={"progression": shared, "mapping": MAPPING,
+                                     "performance": "return"})
+    CurriculumWrapper(Corridor(), Friction(5, 10.0, 0.0), MAPPING, "return")  # its own: fine
+
+
+@pytest.mark.parametrize("vec", ["dummy", "subproc"])
+def test_env_fns_give_each_worker_its_own_spread_and_seeded_progression(vec):
+    from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv
+    from curriculum import env_fns, worker_progressions
+    progs = worker_progressions("friction", 4, seed=3, min_interval=5, target_performance=10.0)
+    assert [p.interval for p in progs] == sorted({p.interval for p in progs}) and progs[0].interval == 5
+    venv = (DummyVecEnv if vec == "dummy" else SubprocVecEnv)(env_fns(Corridor, progs, MAPPING, "return"))
+    try:
+        venv.reset()
+        held = venv.get_attr("progression")
+        assert [p.interval for p in held] == [p.interval for p in progs]
+        # seeded apart: each worker's own random stream
+        assert len({str(p._rng.bit_generator.state["state"]) for p in held}) == 4
+        assert venv.get_attr("complexity") == [0.0] * 4   # friction's start
+    finally:
+        venv.close()
+    with pytest.raises(ValueError, match="its own"):
+        env_fns(Corridor, [progs[0], progs[0]], MAPPING, "return")
+    again = worker_progressions("friction", 4, seed=3, min_interval=5, target_performance=10.0)
+    assert [p.complexity(0) for p in again] == [p.complexity(0) for p in
+                                               worker_progressions("friction", 4, seed=3,
+                                                                   min_interval=5,
+                                                                   target_performance=10.0)]
+    with pytest.raises(ValueError, match="needs the setting 'min_interval'"):
+        worker_progressions("friction", 4, target_performance=10.0)
+
+
+def test_reading_the_complexity_draws_nothing():
+    env = CurriculumWrapper(Corridor(), Friction(5, 10.0, 0.0, seed=0), MAPPING, "return")
+    assert env.complexity is None
+    env.reset(seed=0)
+    state = env.progression.state_dict()
+    assert env.complexity == env.complexity and env.progression.state_dict() == state
+
+
+def test_a_curriculum_saved_beside_the_model_resumes_as_it_was(tmp_path):
+    """The README's recipe: pickle the wrapper's state_dict next to the SB3 model; a
+    wrapper built the same way and given it draws what the first would have drawn."""
+    import pickle
+    first = CurriculumWrapper(Corridor(), Friction(5, 10.0, 0.0, seed=1), MAPPING, "return")
+    first.reset(seed=0)
+    for _ in range(40):
+        if first.step(1)[2]:
+            first.reset()
+    with open(tmp_path / "curriculum.pkl", "wb") as f:
+        pickle.dump(first.state_dict(), f)
+    second = CurriculumWrapper(Corridor(), Friction(5, 10.0, 0.0, seed=1), MAPPING, "return")
+    with open(tmp_path / "curriculum.pkl", "rb") as f:
+        second.load_state_dict(pickle.load(f))
+    assert (second.t, second.episodes) == (first.t, first.episodes)
+    assert [second.progression.complexity(0) for _ in range(5)] == \
+        [first.progression.complexity(0) for _ in range(5)]
+
+
+def test_the_vector_defaults_are_the_runs_values():
+    from omegaconf import OmegaConf
+    from curriculum.vector import DEFAULTS
+    from tests.conftest import REPO
+    for kind, values in DEFAULTS.items():
+        conf = OmegaConf.to_container(OmegaConf.load(REPO / f"conf/progression/{kind}.yaml"))
+        assert {k: conf[k] for k in values} == values
