@@ -1,18 +1,24 @@
-"""The paper's claims about its three ablations (friction's formulations, multiprocessing,
+"""The paper's claims about its ablations (friction's formulations, multiprocessing,
 noise on the mapping), each decided from the tables' cells by one fixed rule, for this
 reproduction and for the paper's own values; ``make tables`` writes
 ``results/tables/claims.md``.
 
-Two cells compare by their 95% intervals, inclusive, as the bolding rule does: one is
-*above* the other when its interval lies wholly above it, *below* when wholly below, and
-the two *overlap* otherwise. On one domain a claim that one cell beats another is
-confirmed when it is above, refuted when below, not separable when they overlap; a claim
-that a change does no harm (or stays within a cell's interval) is confirmed unless the
-changed cell is below. Across domains, "every domain" takes the weakest domain's verdict
-(refuted, then not separable, then confirmed), and "most domains" the verdict of more
-than half of them (not separable where no verdict has a majority). A claim is *open*
-while a cell it needs has no run. Claims about the largest effect compare the means only,
-and say so.
+Two cells compare by the 95% Welch interval of the difference of their means (each
+cell's standard deviation read back from its half-width and seed count; the paper's
+cells have 50 seeds, 20 on predator-prey). A claim that one cell beats another is
+confirmed on a domain when that interval lies above 0, refuted when below, not separable
+otherwise. A claim that a change does no harm is a non-inferiority test with a margin
+(5 points of the metric; on predator-prey 5% of the reference cell's mean): confirmed
+when the interval lies above minus the margin, refuted when it lies below it, not shown
+otherwise. Two cells that both sit at one value with no spread (saturated) are
+*saturated*, a verdict of its own. Every not separable or not shown verdict gives the
+seeds per cell that would decide it at 80% power, at the observed difference and
+spreads (``no n`` where the observed difference is inside the margin, or none). Across
+domains, "every domain" takes the weakest domain's verdict (refuted, then not separable,
+not shown and saturated, then confirmed), and "most domains" the verdict of more than
+half of them (not separable where no verdict has a majority). A claim is *open* while a
+cell it needs has no run. Claims about the largest effect compare the means only, and
+say so.
 """
 
 from __future__ import annotations
@@ -23,9 +29,16 @@ from dataclasses import dataclass, field
 from typing import Callable
 
 from analysis.paper_values import DOMAINS
-from analysis.stats import order, pm
+from analysis.stats import cell_sd, pm, seeds_needed, welch
 
 CONFIRMED, REFUTED, NOT_SEPARABLE, OPEN = "confirmed", "refuted", "not separable", "open"
+NOT_SHOWN, SATURATED = "not shown", "saturated"
+# a non-inferiority claim's margin, in the table's units: 5 points of a rate; on
+# predator-prey 5% of the reference cell's mean (steps)
+MARGIN_POINTS, MARGIN_SHARE = 5.0, 0.05
+# the paper's seeds per cell, for its cells' spreads
+PAPER_SEEDS = {"predator_prey": 20}
+PAPER_SEEDS_DEFAULT = 50
 
 GW, PM, DPM, ANT, HFO, PP = ("gridworld", "point_maze", "directional_point_maze",
                              "ant_maze", "hfo", "predator_prey")
@@ -34,22 +47,32 @@ NOISES = {"local": "friction_sampling_noise-local", "global": "friction_sampling
           "random": "friction_sampling_noise-random"}
 
 
-BEATS = {"above": CONFIRMED, "below": REFUTED, "overlap": NOT_SEPARABLE}
-NO_WORSE = {"above": CONFIRMED, "overlap": CONFIRMED, "below": REFUTED}
+BEATS, NO_WORSE = "beats", "no worse"   # the two kinds of comparison a claim makes
+
+
+def margin(domain: str, reference: float) -> float:
+    """A non-inferiority margin on ``domain``, the reference cell's mean ``reference``."""
+    return MARGIN_SHARE * abs(reference) if domain == PP else MARGIN_POINTS
 
 
 def every(verdicts: list[str]) -> str:
-    for v in (OPEN, REFUTED, NOT_SEPARABLE):
+    for v in (OPEN, REFUTED, NOT_SEPARABLE, NOT_SHOWN, SATURATED):
         if v in verdicts:
             return v
     return CONFIRMED
 
 
-def most(verdicts: list[str]) -> str:
+def most(verdicts: list[str], undecided: str = NOT_SEPARABLE) -> str:
+    """The verdict of more than half the domains, else ``undecided``."""
     if OPEN in verdicts:
         return OPEN
     top, count = Counter(verdicts).most_common(1)[0]
-    return top if count * 2 > len(verdicts) else NOT_SEPARABLE
+    return top if count * 2 > len(verdicts) else undecided
+
+
+def most_shown(verdicts: list[str]) -> str:
+    """:func:`most` for a non-inferiority claim: undecided is not shown."""
+    return most(verdicts, NOT_SHOWN)
 
 
 @dataclass
@@ -64,27 +87,60 @@ class Cells:
 
     domain_order = DOMAINS
 
-    def __init__(self, values: dict, methods: dict, domains: dict):
+    def __init__(self, values: dict, methods: dict, domains: dict, seeds=None):
+        """``seeds``: domain -> the seed count of cells given as ``(mean, half-width)``
+        alone (the paper's)."""
         self.values, self.methods, self.domains = values, methods, domains
+        self.seeds = seeds or {}
 
     def get(self, table: str, method: str, domain: str):
         v = self.values.get((table, method, domain))
-        return v if isinstance(v, tuple) and not math.isnan(v[0]) else None
+        if not isinstance(v, tuple) or math.isnan(v[0]):
+            return None
+        return v if len(v) > 2 else (*v, self.seeds.get(domain))
 
     def text(self, table: str, method: str, domain: str) -> str:
         v = self.get(table, method, domain)
         cell = "no run" if v is None else pm(v[0], v[1])
         return f"{self.methods.get((table, method), method)} {cell}"
 
-    def compare(self, table, a, b, domain, meaning) -> tuple[str, str]:
-        """The verdict on ``a`` against ``b`` on one domain, and the line that says why."""
+    def compare(self, table, a, b, domain, kind) -> tuple[str, str]:
+        """The verdict on ``a`` against ``b`` on one domain (``kind``: BEATS or
+        NO_WORSE), and the line that says why."""
         va, vb = self.get(table, a, domain), self.get(table, b, domain)
         head = (f"{self.domains.get(domain, domain)}: {self.text(table, a, domain)} vs "
                 f"{self.text(table, b, domain)}")
         if va is None or vb is None:
             return OPEN, f"{head}: open"
-        rel = order(va, vb)
-        return meaning[rel], f"{head}: {rel}, {meaning[rel]}"
+        # the margin is a share of the standard's mean (friction, sampling, multi), or b's
+        return verdict(va, vb, domain, kind, head, (va if a == STANDARD else vb)[0])
+
+
+def verdict(va, vb, domain: str, kind: str, head: str = "",
+            reference: float | None = None) -> tuple[str, str]:
+    """The rule on two cells ``(mean, half-width, n)``: the verdict and its line;
+    ``reference``, the mean a margin is a share of (default: ``vb``'s)."""
+    d, lo, hi = welch(va, vb)
+    sa, sb = cell_sd(va), cell_sd(vb)
+    m = margin(domain, vb[0] if reference is None else reference) if kind == NO_WORSE else 0.0
+    if sa == 0 and sb == 0 and va[0] == vb[0]:
+        return SATURATED, f"{head}: both at {pm(va[0], math.nan)} with no spread, {SATURATED}"
+    interval = ("no interval (a cell of one seed)" if math.isnan(lo) else
+                f"difference {d:+.1f} [{lo:+.1f}, {hi:+.1f}]")
+    if kind == BEATS:
+        v = (NOT_SEPARABLE if math.isnan(lo) else CONFIRMED if lo > 0 else
+             REFUTED if hi < 0 else NOT_SEPARABLE)
+        effect = abs(d)
+    else:
+        interval += f", margin {m:.3g}"
+        v = (NOT_SHOWN if math.isnan(lo) else CONFIRMED if lo > -m else
+             REFUTED if hi < -m else NOT_SHOWN)
+        effect = d + m
+    line = f"{head}: {interval}, {v}"
+    if v in (NOT_SEPARABLE, NOT_SHOWN):
+        n = seeds_needed(effect, sa, sb)
+        line += f" ({'no n' if n is None else f'{n} seeds a cell would decide it'} at 80% power)"
+    return v, line
 
 
 def _pairwise(cells: Cells, table, pairs, combine, meaning) -> Finding:
@@ -107,11 +163,14 @@ def sampling_best_everywhere(cells: Cells) -> Finding:
                          + ", ".join(cells.text("formulations", m, d) for m in row) + ")")
             continue
         best = max(row, key=lambda m: row[m][0])
+        if best == STANDARD:
+            verdicts.append(CONFIRMED)
+            lines.append(f"{cells.domains.get(d, d)}: {cells.text('formulations', STANDARD, d)} "
+                         f"is the best, {CONFIRMED}")
+            continue
         v, line = cells.compare("formulations", STANDARD, best, d, NO_WORSE)
         verdicts.append(v)
-        lines.append(line if best != STANDARD else
-                     f"{cells.domains.get(d, d)}: {cells.text('formulations', STANDARD, d)} "
-                     f"is the best, {CONFIRMED}")
+        lines.append(line)
     return Finding(every(verdicts), lines)
 
 
@@ -124,7 +183,7 @@ def speed_weakest(cells: Cells) -> Finding:
 def noise_within(kind: str) -> Callable[[Cells], Finding]:
     def check(cells: Cells) -> Finding:
         return _pairwise(cells, "noise", [(NOISES[kind], STANDARD, d) for d in cells.domain_order],
-                         most, NO_WORSE)
+                         most_shown, NO_WORSE)
     return check
 
 
@@ -157,21 +216,21 @@ def _mp(method: str, domains) -> list:
 
 
 CLAIMS = [
-    ("1a", "Sampling is the best formulation, or within the interval of the best, on every "
-           "domain", sampling_best_everywhere),
+    ("1a", "Sampling is the best formulation, or no worse than the best (non-inferior), on "
+           "every domain", sampling_best_everywhere),
     ("1b", "Speed is the weakest formulation on HFO and predator-prey (below sampling and "
            "monotonic on both)", speed_weakest),
     ("2a", "Multiprocessing with spread parameters helps friction in the grid world",
      lambda c: _pairwise(c, "multiprocessing", _mp(STANDARD, [GW]), every, BEATS)),
-    ("2b", "It does not hurt friction elsewhere (single never above multi)",
+    ("2b", "It does not hurt friction elsewhere (multi no worse than single: non-inferior)",
      lambda c: _pairwise(c, "multiprocessing", _mp(STANDARD, [PM, DPM, ANT, PP]), every,
                          NO_WORSE)),
     ("2c", "It helps exponential on the point and directional mazes",
      lambda c: _pairwise(c, "multiprocessing", _mp("exponential", [PM, DPM]), every, BEATS)),
-    ("3a", "Friction is robust to local noise: within the standard's interval (or above it) "
+    ("3a", "Friction is robust to local noise: no worse than the standard (non-inferior) "
            "on most domains", noise_within("local")),
-    ("3b", "Friction is robust to global noise: within the standard's interval (or above "
-           "it) on most domains", noise_within("global")),
+    ("3b", "Friction is robust to global noise: no worse than the standard (non-inferior) "
+           "on most domains", noise_within("global")),
     ("3c", "Friction is weaker under random noise (the standard above it) on most domains",
      random_noise_weaker),
     ("3d", "Random noise hurts most on HFO (largest relative drop of the means)",

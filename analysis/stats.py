@@ -109,6 +109,55 @@ def bold(cells: dict) -> set:
     return {k for k, v in valid.items() if order(v, valid[best]) != "below"}
 
 
+def cell_sd(cell) -> float:
+    """A cell's standard deviation over seeds from its ``(mean, half-width, n)``: the
+    half-width is t(0.975, n - 1) sd / sqrt(n); NaN without an interval."""
+    _, hw, n = cell[:3]
+    if n is None or n < 2 or hw is None or math.isnan(hw):
+        return math.nan
+    return float(hw) * math.sqrt(n) / float(stats.t.ppf(0.975, n - 1))
+
+
+def welch(a, b, confidence: float = 0.95) -> tuple[float, float, float]:
+    """``(difference, low, high)``: ``a``'s mean less ``b``'s with the Welch interval of
+    the difference, each cell ``(mean, half-width, n)``; NaN bounds where a cell has no
+    interval."""
+    (ma, na), (mb, nb) = (float(a[0]), a[2]), (float(b[0]), b[2])
+    sa, sb = cell_sd(a), cell_sd(b)
+    d = ma - mb
+    if math.isnan(sa) or math.isnan(sb):
+        return d, math.nan, math.nan
+    va, vb = sa * sa / na, sb * sb / nb
+    se = math.sqrt(va + vb)
+    if se == 0:
+        return d, d, d
+    df = (va + vb) ** 2 / (va * va / (na - 1) + vb * vb / (nb - 1))
+    half = float(stats.t.ppf(0.5 + confidence / 2, df)) * se
+    return d, d - half, d + half
+
+
+def seeds_needed(effect: float, sd_a: float, sd_b: float, power: float = 0.8,
+                 confidence: float = 0.95, cap: int = 100_000) -> int | None:
+    """The seeds per cell (equal in both) at which a true difference ``effect`` (beyond a
+    margin, for a non-inferiority claim) puts the Welch interval clear of it with
+    probability ``power``: the smallest n with effect >= (t_{conf} + t_{power}) se(n), df
+    by Welch-Satterthwaite. None where there is nothing to detect (effect <= 0, or no
+    spread to estimate) or past ``cap``."""
+    if not effect > 0 or math.isnan(sd_a) or math.isnan(sd_b):
+        return None
+    var = sd_a * sd_a + sd_b * sd_b
+    if var == 0:
+        return 2
+    n = 2
+    while n <= cap:
+        df = (var / n) ** 2 / ((sd_a ** 4 + sd_b ** 4) / (n * n * (n - 1)))
+        need = (stats.t.ppf(0.5 + confidence / 2, df) + stats.t.ppf(power, df)) * math.sqrt(var / n)
+        if effect >= need:
+            return n
+        n = n + 1 if n < 200 else int(n * 1.05) + 1
+    return None
+
+
 def order(a, b) -> str:
     """``above`` / ``below`` / ``overlap``: ``a``'s 95% interval against ``b``'s, each
     ``(mean, half-width, ...)`` (a missing half-width counts as 0; intervals that touch

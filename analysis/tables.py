@@ -25,7 +25,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from analysis.claims import Cells
+from analysis.claims import PAPER_SEEDS, PAPER_SEEDS_DEFAULT, Cells
 from analysis.claims import markdown as claims_markdown
 from analysis.collect import (add_runs_argument, default_label, default_sources,
                               domain_display, load_for_cli)
@@ -359,7 +359,8 @@ def claim_cells(df: pd.DataFrame) -> tuple[Cells, Cells, Cells]:
         paper.update({(name, m, d): v for (m, d), v in paper_cells(name, spec).items()})
         methods.update({(name, m): label for m, label in spec["rows"]})
         domains.update(spec["labels"])
-    return (Cells(ours, methods, domains), Cells(paper, methods, domains),
+    paper_seeds = {d: PAPER_SEEDS.get(d, PAPER_SEEDS_DEFAULT) for d in domains}
+    return (Cells(ours, methods, domains), Cells(paper, methods, domains, paper_seeds),
             Cells({**ours, **area}, methods, domains))
 
 

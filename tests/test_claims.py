@@ -1,19 +1,35 @@
-from analysis import claims
-from analysis.claims import CONFIRMED, NOT_SEPARABLE, OPEN, REFUTED, Cells, order
-from analysis.paper_values import DOMAINS, PAPER
+import math
 
-# The paper's own values, read by the rules: every claim it makes holds, except that
-# its intervals do not separate speed from monotonic on HFO or predator-prey (65.7 ± 6.1
-# vs 68.0 ± 5.0; 216.8 ± 13.3 vs 238.2 ± 15.6), whatever its text says.
+import pytest
+from scipy import stats
+
+from analysis import claims
+from analysis.claims import (BEATS, CONFIRMED, NO_WORSE, NOT_SEPARABLE, NOT_SHOWN, OPEN,
+                             PAPER_SEEDS, PAPER_SEEDS_DEFAULT, REFUTED, SATURATED, Cells,
+                             verdict)
+from analysis.paper_values import DOMAINS, PAPER
+from analysis.stats import order, seeds_needed, welch
+
+# The paper's own values, read by the rules (50 seeds a cell, 20 on predator-prey): every
+# claim it makes holds, except that its intervals do not separate speed from monotonic on
+# HFO or predator-prey (65.7 ± 6.1 vs 68.0 ± 5.0; 216.8 ± 13.3 vs 238.2 ± 15.6), and that
+# global noise is non-inferior on only three domains of six (HFO and predator-prey drop
+# 8.8 points and 30.9 steps; the grid world's difference, +0.4 ± 5.7, is wider than the
+# margin), whatever its text says.
 PAPER_VERDICTS = {"1a": CONFIRMED, "1b": NOT_SEPARABLE, "2a": CONFIRMED, "2b": CONFIRMED,
-                  "2c": CONFIRMED, "3a": CONFIRMED, "3b": CONFIRMED, "3c": CONFIRMED,
+                  "2c": CONFIRMED, "3a": CONFIRMED, "3b": NOT_SHOWN, "3c": CONFIRMED,
                   "3d": CONFIRMED}
 
 
 def paper_cells() -> Cells:
     values = {(t, m, d): v for t in ("formulations", "multiprocessing", "noise")
               for m, row in PAPER[t].items() for d, v in zip(DOMAINS, row) if v}
-    return Cells(values, {}, {})
+    return Cells(values, {}, {}, {d: PAPER_SEEDS.get(d, PAPER_SEEDS_DEFAULT) for d in DOMAINS})
+
+
+def cell(mean, sd, n):
+    """(mean, 95% half-width, n) of n seeds with this standard deviation."""
+    return (mean, stats.t.ppf(0.975, n - 1) * sd / math.sqrt(n), n)
 
 
 def test_order_compares_intervals_inclusively():
@@ -21,6 +37,37 @@ def test_order_compares_intervals_inclusively():
     assert order((9, 1), (7, 1)) == "overlap"            # 8 touches 8
     assert order((99.8, 0.2), (100.0, 0.0)) == "overlap"
     assert order((5, float("nan")), (3, 1)) == "above"   # no interval: the mean alone
+
+
+def test_the_welch_interval_is_scipys():
+    a, b = cell(80.0, 6.0, 5), cell(70.0, 9.0, 5)
+    d, lo, hi = welch(a, b)
+    se = math.sqrt(36 / 5 + 81 / 5)
+    df = (36 / 5 + 81 / 5) ** 2 / ((36 / 5) ** 2 / 4 + (81 / 5) ** 2 / 4)
+    assert d == pytest.approx(10.0)
+    assert (lo, hi) == pytest.approx((10 - stats.t.ppf(0.975, df) * se, 10 + stats.t.ppf(0.975, df) * se))
+
+
+def test_verdicts_on_hand_computed_cells():
+    # separable at n = 5: 20 points apart, sd 5
+    assert verdict(cell(90, 5, 5), cell(70, 5, 5), "point_maze", BEATS)[0] == CONFIRMED
+    assert verdict(cell(70, 5, 5), cell(90, 5, 5), "point_maze", BEATS)[0] == REFUTED
+    # 5 points apart, sd 8: not separable at 5 seeds; about 40 a cell would decide it
+    v, line = verdict(cell(75, 8, 5), cell(70, 8, 5), "point_maze", BEATS)
+    n = seeds_needed(5.0, 8.0, 8.0)
+    assert v == NOT_SEPARABLE and 38 <= n <= 44 and f"{n} seeds a cell" in line
+    # non-inferiority: 1 point below, tight: confirmed; the same wide: not shown
+    assert verdict(cell(89, 1, 5), cell(90, 1, 5), "point_maze", NO_WORSE)[0] == CONFIRMED
+    v, line = verdict(cell(89, 10, 5), cell(90, 10, 5), "point_maze", NO_WORSE)
+    assert v == NOT_SHOWN and "seeds a cell would decide it" in line
+    # far below the margin: refuted; an observed difference beyond the margin: no n
+    assert verdict(cell(70, 1, 5), cell(90, 1, 5), "point_maze", NO_WORSE)[0] == REFUTED
+    assert "no n" in verdict(cell(80, 10, 5), cell(90, 10, 5), "point_maze", NO_WORSE)[1]
+    # predator-prey's margin: 5% of the reference's mean
+    assert verdict(cell(245, 5, 20), cell(250, 5, 20), "predator_prey", NO_WORSE)[0] == CONFIRMED
+    assert verdict(cell(240, 5, 20), cell(250, 5, 20), "predator_prey", NO_WORSE)[0] == NOT_SHOWN
+    # both at 100 with no spread
+    assert verdict((100.0, 0.0, 5), (100.0, 0.0, 5), "gridworld", BEATS)[0] == SATURATED
 
 
 def test_the_papers_values_give_the_papers_claims():
@@ -39,12 +86,13 @@ def test_a_separated_reversal_refutes_and_a_missing_cell_leaves_a_claim_open():
     assert found["3c"].verdict == OPEN and found["3d"].verdict == OPEN
 
 
-def test_most_domains_takes_the_majority_and_a_tie_is_not_separable():
-    c = paper_cells()  # local noise: below the standard on predator-prey only
+def test_most_domains_takes_the_majority_and_else_is_undecided():
+    c = paper_cells()  # local noise: non-inferior on four domains of six
     local = "friction_sampling_noise-local"
-    assert claims.decide(c)["3a"].verdict == CONFIRMED          # 5 of 6
+    assert claims.decide(c)["3a"].verdict == CONFIRMED
     for d in ("gridworld", "point_maze"):
         c.values["noise", local, d] = (0.0, 0.0)
-    assert claims.decide(c)["3a"].verdict == NOT_SEPARABLE      # 3 of 6 each way
-    c.values["noise", local, "hfo"] = (50.0, 1.0)
-    assert claims.decide(c)["3a"].verdict == REFUTED            # 4 of 6 below
+    assert claims.decide(c)["3a"].verdict == NOT_SHOWN           # 3 of 6 confirmed
+    for d in ("directional_point_maze", "hfo"):
+        c.values["noise", local, d] = (50.0, 1.0)
+    assert claims.decide(c)["3a"].verdict == REFUTED             # 4 of 6 below the margin
