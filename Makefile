@@ -3,7 +3,7 @@ PY      := .venv/bin/python
 STAMP   := .venv/.installed
 export MUJOCO_GL ?= disable
 
-.PHONY: help install run test test-full bench tables figures archive restore plans traces status slurm-check clean
+.PHONY: help install run test test-full bench tables figures archive restore plans traces seed-plan status slurm-check clean
 # unset: outputs/ and its archive results/runs/ (a run in both counts once), or the
 # committed aggregate results/runs.csv where neither is there; or folders / a runs.csv
 RUNS    ?=
@@ -59,6 +59,9 @@ traces: $(STAMP)  ## every archived run's peak, end, c and performance by quarte
 
 plans: $(STAMP)  ## each table's sweeps (results/plans/, conf/experiment/table_*.yaml) from its spec in analysis/layout.py
 	$(PY) -m analysis.plans
+
+seed-plan: $(STAMP)  ## the seeds to add where a claim's verdict can still change, within a cap (results/plans/seeds.txt)
+	$(PY) -m analysis.seed_plan $(if $(RUNS),--runs $(RUNS))
 
 status: $(STAMP)  ## where each sweep of results/plans/ stands (done, started, to do, core-hours left), into results/sweep_status.md
 	$(PY) scripts/sweep_status.py --plan $(PLANS) --out results/sweep_status.md

@@ -92,6 +92,9 @@ class Cells:
         alone (the paper's)."""
         self.values, self.methods, self.domains = values, methods, domains
         self.seeds = seeds or {}
+        # every comparison the claims made, for the seed plan: (table, a, b, domain,
+        # verdict, seeds a cell would need or None)
+        self.compared: list[tuple] = []
 
     def get(self, table: str, method: str, domain: str):
         v = self.values.get((table, method, domain))
@@ -111,9 +114,13 @@ class Cells:
         head = (f"{self.domains.get(domain, domain)}: {self.text(table, a, domain)} vs "
                 f"{self.text(table, b, domain)}")
         if va is None or vb is None:
+            self.compared.append((table, a, b, domain, OPEN, None))
             return OPEN, f"{head}: open"
         # the margin is a share of the standard's mean (friction, sampling, multi), or b's
-        return verdict(va, vb, domain, kind, head, (va if a == STANDARD else vb)[0])
+        reference = (va if a == STANDARD else vb)[0]
+        v, line = verdict(va, vb, domain, kind, head, reference)
+        self.compared.append((table, a, b, domain, v, needed(va, vb, domain, kind, reference)))
+        return v, line
 
 
 def verdict(va, vb, domain: str, kind: str, head: str = "",
@@ -130,17 +137,23 @@ def verdict(va, vb, domain: str, kind: str, head: str = "",
     if kind == BEATS:
         v = (NOT_SEPARABLE if math.isnan(lo) else CONFIRMED if lo > 0 else
              REFUTED if hi < 0 else NOT_SEPARABLE)
-        effect = abs(d)
     else:
         interval += f", margin {m:.3g}"
         v = (NOT_SHOWN if math.isnan(lo) else CONFIRMED if lo > -m else
              REFUTED if hi < -m else NOT_SHOWN)
-        effect = d + m
     line = f"{head}: {interval}, {v}"
     if v in (NOT_SEPARABLE, NOT_SHOWN):
-        n = seeds_needed(effect, sa, sb)
+        n = needed(va, vb, domain, kind, reference)
         line += f" ({'no n' if n is None else f'{n} seeds a cell would decide it'} at 80% power)"
     return v, line
+
+
+def needed(va, vb, domain: str, kind: str, reference: float | None = None) -> int | None:
+    """The seeds a cell would need to decide the comparison at 80% power (None where
+    nothing would: the observed difference inside the margin, or none at all)."""
+    d = va[0] - vb[0]
+    m = margin(domain, vb[0] if reference is None else reference) if kind == NO_WORSE else 0.0
+    return seeds_needed(abs(d) if kind == BEATS else d + m, cell_sd(va), cell_sd(vb))
 
 
 def _pairwise(cells: Cells, table, pairs, combine, meaning) -> Finding:

@@ -96,3 +96,42 @@ def test_most_domains_takes_the_majority_and_else_is_undecided():
     for d in ("directional_point_maze", "hfo"):
         c.values["noise", local, d] = (50.0, 1.0)
     assert claims.decide(c)["3a"].verdict == REFUTED             # 4 of 6 below the margin
+
+
+def _decided_archive(root):
+    """Fake runs of every cell the claims and Table 5 compare (the grid world aside), each
+    cell's seeds all at one level, the levels apart: every comparison decided."""
+    from analysis.layout import TABLES, runs_of
+    from tests.test_analysis import fake_run
+    methods = sorted({runs_of(m) for t in TABLES.values() for m, _ in t["rows"]})
+    for k, method in enumerate(methods):
+        for domain in DOMAINS[1:]:
+            if method == "rcg" and domain in ("hfo", "predator_prey"):
+                continue
+            level = 0.1 + 0.05 * k if domain != "predator_prey" else 100.0 + 40 * k
+            for seed in range(3 if domain == "ant_maze" or method == "hts_cr" else 5):
+                run = fake_run(root, domain, method, seed, [level, level],
+                               baseline="hts_cr" if method == "hts_cr" else "none",
+                               workers=1 if method.endswith("_w1") else 8,
+                               noise=method.split("noise-")[1] if "noise-" in method else "none")
+                if method == "hts_cr":  # its best score at a level of its own too
+                    (run / "hts_cr_search.csv").write_text(
+                        "evaluation,curriculum,score,tiebreak,env_steps,best_so_far,best_curriculum\n"
+                        f"0,0-0.5,{level / 2},0,4000,{level / 2},0-0.5\n")
+
+
+def test_the_seed_plan_plans_removed_cells_back_and_nothing_else(tmp_path):
+    import shutil
+    import pandas as pd
+    from analysis.collect import collect
+    from analysis.seed_plan import plan
+    _decided_archive(tmp_path)
+    traces = pd.DataFrame({"domain": ["point_maze", "hfo", "predator_prey"] * 2,
+                           "method": ["uniform"] * 3 + ["hts_cr"] * 3,
+                           "wall_seconds": [600.0, 900.0, 1500.0, 6000.0, 9000.0, 15000.0]})
+    full = plan(collect(tmp_path)[0], traces)
+    assert full["add"] == {}
+    shutil.rmtree(tmp_path / "hfo" / "friction_speed")
+    shutil.rmtree(tmp_path / "point_maze" / "exponential_w1")
+    gone = plan(collect(tmp_path)[0], traces)
+    assert gone["add"] == {("friction_speed", "hfo"): (0, 5), ("exponential_w1", "point_maze"): (0, 5)}
