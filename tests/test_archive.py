@@ -158,6 +158,8 @@ def test_make_run_then_make_tables_on_a_fresh_clone(tmp_path, monkeypatch):
     sota = Path("results/tables/sota.md").read_text()
     assert "outputs/gridworld/friction_sampling/seed=0`: not tabled" in sota
     assert "| Friction-based (sampling) | **100.0** (1) |" in sota.split("## The paper")[0]
+    from analysis import figures
+    assert Path("results/figures/curves_sota.png") in figures.main(["--out", "results/figures"])
 
 
 def test_the_committed_traces_are_what_the_archive_gives(tmp_path):
