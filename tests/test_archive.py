@@ -97,7 +97,7 @@ def test_a_run_and_its_archived_copy_count_the_same_target_episodes(tmp_path):
 
 def test_two_archives_from_different_machines_make_one_table(tmp_path):
     synthetic(tmp_path / "all")
-    machines = {"m1": ("point_maze",), "m2": ("predator_prey",)}
+    machines = {"m1": ("point_maze", "gridworld"), "m2": ("predator_prey",)}
     for name, domains in machines.items():
         for d in domains:
             shutil.copytree(tmp_path / "all" / d, tmp_path / name / d)
@@ -107,7 +107,7 @@ def test_two_archives_from_different_machines_make_one_table(tmp_path):
     archive(tmp_path / "m2", tmp_path / "archive_m2")
     whole, _ = collect(tmp_path / "all")
     both, skipped = load([tmp_path / "archive_m1", tmp_path / "archive_m2"])
-    assert skipped == [] and both.run.nunique() == whole.run.nunique() == 18
+    assert skipped == [] and both.run.nunique() == whole.run.nunique() == 22
     tables.main(["--runs", str(tmp_path / "all"), "--out", str(tmp_path / "one")])
     tables.main(["--runs", str(tmp_path / "archive_m1"), str(tmp_path / "archive_m2"),
                  "--out", str(tmp_path / "two")])
