@@ -1,5 +1,12 @@
 domain:
   name: point_maze
+  table:
+    label: Point Maze
+    unit: '%'
+    order: 2
+  bench:
+    steps: 30000
+    target: 20000
   env: {}
   mapping:
     start_distance:
@@ -18,11 +25,12 @@ domain:
     min_interval: 10
   calibration:
     steps: 3000000
+    cap: 3000000
     eval_every: 50000
   budgets:
     smoke: 4096
     quick: 2050000
-    paper: 5000000
+    long: 5000000
   ppo: {}
   rcg:
     episode_length: 300
@@ -30,8 +38,10 @@ domain:
 progression:
   name: none
   label: target
+  title: Target only
 baseline:
   name: hts_cr
+  title: HTS-CR
   sources:
   - 0.0
   - 0.25
@@ -42,13 +52,16 @@ baseline:
   budget_multiplier: 10
   source_fraction: 0.0125
   target_fraction: 0.045
+  final_phases: scored
+  score_scale: 1
 noise:
   kind: none
 budget:
   name: quick
+  folder_suffix: ''
   eval_every: null
   evals: 20
-algo:
+ppo:
   learning_rate: 0.00025
   n_steps: 256
   batch_size: 256
@@ -63,7 +76,9 @@ algo:
   - 64
   - 64
   activation: tanh
+  features_extractor: null
   normalize_reward: true
+schema: 2
 seed: 4
 workers: 8
 vec_env: dummy
@@ -71,6 +86,7 @@ total_steps: 2050000
 eval_every: null
 eval_episodes: 30
 checkpoint_every: null
+eval_from: null
 progress_bar: false
 torch_threads: 1
 replace: false
