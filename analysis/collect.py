@@ -52,6 +52,9 @@ HTS_CR_PARTS = ("search", "final", "final.fixed")
 class Skipped:
     run: str
     reason: str
+    # a local copy of an archived cell that is another run: said on the console, not in
+    # the tables, so that a local run (make run) leaves the committed tables as they are
+    local: bool = False
 
 
 def find_runs(root: Path) -> list[Path]:
@@ -276,7 +279,7 @@ def collect(roots) -> tuple[pd.DataFrame, list[Skipped]]:
             if why:
                 skipped.append(Skipped(str(other), f"not tabled: {good[0][0]} holds another "
                                        f"run of {rel} ({why} differ), and its source comes "
-                                       "first"))
+                                       "first", local=True))
         frames.append(good[0][1])
     df = (pd.concat(frames, ignore_index=True) if frames
           else pd.DataFrame(columns=ALL_COLUMNS))

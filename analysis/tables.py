@@ -381,7 +381,7 @@ def write_tables(df: pd.DataFrame, skipped, out: Path, command: str) -> list[Pat
     tables = out / "tables"
     tables.mkdir(parents=True, exist_ok=True)
     written = []
-    skipped_md = "\n".join(f"- `{s.run}`: {s.reason}" for s in skipped) or "none"
+    skipped_md = "\n".join(f"- `{s.run}`: {s.reason}" for s in skipped if not s.local) or "none"
     for name, spec in TABLES.items():
         spec = resolve(df, spec)
         ours = cells(df, spec)

@@ -139,12 +139,14 @@ def test_another_run_of_an_archived_cell_is_named_and_not_tabled(tmp_path, chang
     assert [s.run for s in skipped] == [str(run)] and "not tabled" in skipped[0].reason
     tables.main(["--runs", str(tmp_path / "runs"), str(tmp_path / "outputs"),
                  "--out", str(tmp_path / "res")])
-    assert str(run) in (tmp_path / "res/tables/sota.md").read_text()
+    assert f"skipped {run}: not tabled" in capsys.readouterr().err   # said, not tabled
+    assert str(run) not in (tmp_path / "res/tables/sota.md").read_text()
 
 
-def test_make_run_then_make_tables_on_a_fresh_clone(tmp_path, monkeypatch):
+def test_make_run_then_make_tables_on_a_fresh_clone(tmp_path, monkeypatch, capsys):
     """The README's first two commands compose: a local run of a cell the archive holds
-    (here a smoke-sized one) leaves the tables as the archive gives them, and names it."""
+    (here a smoke-sized one) leaves the tables as the archive gives them, and is named
+    on the console."""
     from analysis.collect import default_sources
     from runner.compose import compose
     from runner.run import run
@@ -156,8 +158,9 @@ def test_make_run_then_make_tables_on_a_fresh_clone(tmp_path, monkeypatch):
     assert default_sources() == [Path("results/runs"), Path("outputs")]
     tables.main(["--out", "results"])
     sota = Path("results/tables/sota.md").read_text()
-    assert "outputs/gridworld/friction_sampling/seed=0`: not tabled" in sota
+    assert "skipped outputs/gridworld/friction_sampling/seed=0: not tabled" in capsys.readouterr().err
     assert "| Friction-based (sampling) | **100.0** (1) |" in sota.split("## The paper")[0]
+    assert "## Runs skipped\n\nnone" in sota
     from analysis import figures
     assert Path("results/figures/curves_sota.png") in figures.main(["--out", "results/figures"])
 
