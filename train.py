@@ -11,7 +11,7 @@ from hydra.types import RunMode
 from omegaconf import DictConfig
 
 from runner import ConfigError, FolderBusy, NotApplicable
-from runner.run import run
+from runner.run import check_out_dir, run
 
 
 @hydra.main(version_base="1.3", config_path="conf", config_name="config")
@@ -32,21 +32,18 @@ def main(cfg: DictConfig) -> float:
         sys.exit(2)
 
 
-def file_in_the_way(argv) -> str | None:
+def check_out_dir_args(argv) -> None:
     """Hydra makes ``out_dir`` before ``main`` runs: an ``out_dir=`` that names a file (or
     lies under one) is refused here in one line, not in Hydra's traceback."""
     for arg in argv:
         if arg.startswith("out_dir="):
-            out = Path(arg.split("=", 1)[1].strip("'\""))
-            for place in (out, *out.parents):
-                if place.exists() and not place.is_dir():
-                    return (f"config error: out_dir={out}: {place} is a file, not a folder; "
-                            f"choose another out_dir")
-    return None
+            check_out_dir(Path(arg.split("=", 1)[1].strip("'\"")))
 
 
 if __name__ == "__main__":
-    if (problem := file_in_the_way(sys.argv[1:])) is not None:
-        print(problem, file=sys.stderr)
+    try:
+        check_out_dir_args(sys.argv[1:])
+    except ConfigError as e:
+        print(e, file=sys.stderr)
         sys.exit(2)
     main()

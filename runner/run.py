@@ -17,7 +17,7 @@ from runner.folder import run_in_folder
 from runner.methods import METHODS
 from runner.ppo import Run  # noqa: F401 - the trainer, for callers of this module
 
-__all__ = ["Run", "method_for", "run"]
+__all__ = ["Run", "check_out_dir", "method_for", "run"]
 
 
 def method_for(cfg: DictConfig):
@@ -33,14 +33,19 @@ def method_for(cfg: DictConfig):
     return method
 
 
+def check_out_dir(out: Path) -> None:
+    """ConfigError (one line) where ``out`` is a file or lies under one."""
+    for place in (Path(out), *Path(out).parents):
+        if place.exists() and not place.is_dir():
+            raise ConfigError(f"config error: out_dir={out}: {place} is a file, not a "
+                              f"folder; choose another out_dir")
+
+
 def run(cfg: DictConfig, out_dir: Path, quiet: bool = False) -> float:
     """Train one run into ``out_dir`` (or resume it, or skip it when finished); returns
     the final evaluation metric."""
     validate(cfg)
     out = Path(out_dir)
-    for place in (out, *out.parents):
-        if place.exists() and not place.is_dir():
-            raise ConfigError(f"config error: out_dir={out_dir}: {place} is a file, not a "
-                              f"folder; choose another out_dir")
+    check_out_dir(out)
     method = method_for(cfg)
     return run_in_folder(cfg, out, method.train, quiet, method.pending)
