@@ -92,13 +92,18 @@ def eval_path(run: Path) -> Path:
     return final if final.exists() else Path(run) / "eval.csv"
 
 
+def best_scored(log: pd.DataFrame) -> pd.Series:
+    """An HTS-CR search log's (``hts_cr_search.csv``) row of the curriculum it chose: its
+    score, and the env steps spent when it was scored."""
+    if log.empty or not {"curriculum", "score", "best_curriculum"} <= set(log.columns):
+        raise ValueError("hts_cr_search.csv holds no scored curriculum")
+    return log[log.curriculum == log.best_curriculum.iloc[-1]].iloc[0]
+
+
 def best_score_rows(run: Path, frame: pd.DataFrame) -> pd.DataFrame:
     """An HTS-CR run's search as one row: the best curriculum's score (the mean final
     target evaluation of its runs), at the search's env steps when it was scored."""
-    log = pd.read_csv(Path(run) / "hts_cr_search.csv")
-    if log.empty or not {"curriculum", "score", "best_curriculum"} <= set(log.columns):
-        raise ValueError("hts_cr_search.csv holds no scored curriculum")
-    best = log[log.curriculum == log.best_curriculum.iloc[-1]].iloc[0]
+    best = best_scored(pd.read_csv(Path(run) / "hts_cr_search.csv"))
     row = frame.iloc[:1].copy()
     row["method"] = row.method + BEST_SCORE
     row["label"] = row.label + " (best score)"

@@ -20,7 +20,7 @@ from pathlib import Path
 import pandas as pd
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-from analysis.collect import run_file  # noqa: E402
+from analysis.collect import best_scored, run_file  # noqa: E402
 
 
 def phases(run: Path) -> list[dict]:
@@ -49,7 +49,7 @@ FIXED = Path("results/archive/hts_cr_final_fixed")
 def finals(run: Path, fixed_root: Path = FIXED) -> dict:
     """One run's search result and its final runs' evaluations (NaN where absent)."""
     log = pd.read_csv(Path(run) / "hts_cr_search.csv")
-    best = log[log.curriculum == log.best_curriculum.iloc[-1]].iloc[0]
+    best = best_scored(log)
     rel = Path(*Path(run).parts[-3:])
     row = {"domain": rel.parts[0], "method": rel.parts[1], "seed": int(rel.parts[2].split("=")[1]),
            "best_curriculum": best.curriculum, "best_score": float(best.score),
