@@ -4,6 +4,7 @@ JSON written by rename."""
 from __future__ import annotations
 
 import csv
+import functools
 import hashlib
 import io
 import json
@@ -111,9 +112,11 @@ def now() -> str:
     return datetime.now(timezone.utc).isoformat(timespec="seconds")
 
 
+@functools.lru_cache(maxsize=None)
 def code_hash(repo: Path) -> str:
     """sha256 (16 hex) of the training code's Python files, by path and content: two runs
-    with the same hash and identity ran the same program on the same values."""
+    with the same hash and identity ran the same program on the same values. Read once a
+    process (the code it runs is what it imported; HTS-CR's sub-runs are thousands)."""
     h = hashlib.sha256()
     for top in TRAINING_CODE:
         root = repo / top
@@ -125,10 +128,11 @@ def code_hash(repo: Path) -> str:
     return h.hexdigest()[:16]
 
 
+@functools.lru_cache(maxsize=1)
 def machine() -> dict:
-    """What picks a machine's numerical kernels: the CPU, its instruction sets, torch's
-    dispatch level and its deterministic-algorithms switch (its threads: the config's
-    torch_threads)."""
+    """What picks a machine's numerical kernels, read once a process: the CPU, its
+    instruction sets, torch's dispatch level and its deterministic-algorithms switch (its
+    threads: the config's torch_threads)."""
     info = {"cpu": platform.processor() or None, "cpu_flags": None}
     try:
         lines = Path("/proc/cpuinfo").read_text().splitlines()
