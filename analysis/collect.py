@@ -4,9 +4,9 @@ skipped; it never silently drops out of a mean. Several roots combine (``outputs
 the archive ``results/runs/``): a run found under two of them, at the same path below
 each, is one run when its commit, config and ``eval.csv`` agree; otherwise the first
 root's copy is tabled and the other is named among the skipped runs (the default puts
-the archive first, so a local run of an archived cell never changes the tables). The same frame, saved as ``results/runs.csv``, can be
-read back with :func:`load`, so the committed aggregate rebuilds the tables and figures
-without the run folders."""
+the archive first, so a local run of an archived cell never changes the tables). The
+same frame, saved as ``results/runs.csv``, can be read back with :func:`load`, so the
+committed aggregate rebuilds the tables and figures without the run folders."""
 
 from __future__ import annotations
 
@@ -350,8 +350,9 @@ def twin(path: Path, under: Path, to: Path) -> Path | None:
 
 def run_file(run: Path, name: str) -> Path | None:
     """A run's file ``name``, or its archived ``name.gz`` (thinned, ``make archive``):
-    in the folder ``run`` (an HTS-CR run: its final run's folder first), else, for a folder under ``outputs/``, in its archive copy
-    under ``results/runs/``; None when neither has it."""
+    in the folder ``run`` (an HTS-CR run: its final run's folder first), else, for a
+    folder under ``outputs/``, in its archive copy under ``results/runs/``; None when
+    neither has it."""
     run = Path(run)
     places = [run, twin(run, *DEFAULT_SOURCES)]
     # an HTS-CR run's logs are its final run's

@@ -33,10 +33,10 @@ def method_name(label: str, baseline: str, noise: str, workers, default_workers,
                 budget_suffix: str = "") -> str:
     """The run's method folder, derived from what it trains: the baseline's label (its
     name where it has none), or the progression's label with ``_noise-<kind>`` and
-    ``_w<workers>`` (when not the domain's default) appended; then the budget's ``folder_suffix`` (``_long``; the
-    tables' ``quick`` and the tests' ``smoke`` add none), so one method at two budgets
-    has two folders. A named method (``conf/method/<name>.yaml``) derives its own name
-    (tested)."""
+    ``_w<workers>`` (when not the domain's default) appended; then the budget's
+    ``folder_suffix`` (``_long``; the tables' ``quick`` and the tests' ``smoke`` add
+    none), so one method at two budgets has two folders. A named method
+    (``conf/method/<name>.yaml``) derives its own name (tested)."""
     if baseline != "none":
         name = str(baseline)
     else:

@@ -3,8 +3,9 @@
 A method is a ``train(cfg, out) -> final metric`` run inside its folder's lifecycle
 (``runner.folder``), a test of whether it applies to a domain (``None`` when it does,
 else the reason it does not) and, for a method made of run folders of its own, a test of
-whether a finished run must be entered again (``pending(cfg, out)``: why, or ``None``). ``none`` is PPO on the progression the config names; a
-baseline that replaces the progression registers here with :func:`register`."""
+whether a finished run must be entered again (``pending(cfg, out)``: why, or ``None``).
+``none`` is PPO on the progression the config names; a baseline that replaces the
+progression registers here with :func:`register`."""
 
 from __future__ import annotations
 

@@ -6,13 +6,13 @@
 
 The calibration runs train to the domain's ``calibration.cap``. The calibration's length
 is the shortest of ``calibration.steps``, twice that, four times ..., and the cap, at
-which Uniform has learned something and its evaluations have plateaued (``plateau``); a prefix of a longer Uniform
-run is the shorter run, since nothing Uniform or PPO does depends on the run's length.
-On that length, quick = 2 x the first env step at which Uniform's mean evaluation (over
-its seeds) reaches 90% of its own final level (the mean of its last 3 evaluations),
-rounded up to a multiple of ``--round`` steps; the length itself where Uniform's final
-level is not above its first evaluation (nothing it learned lasted). A calibration that
-never plateaus gives its budget at the cap, and says so.
+which Uniform has learned something and its evaluations have plateaued (``plateau``); a
+prefix of a longer Uniform run is the shorter run, since nothing Uniform or PPO does
+depends on the run's length. On that length, quick = 2 x the first env step at which
+Uniform's mean evaluation (over its seeds) reaches 90% of its own final level (the mean
+of its last 3 evaluations), rounded up to a multiple of ``--round`` steps; the length
+itself where Uniform's final level is not above its first evaluation (nothing it learned
+lasted). A calibration that never plateaus gives its budget at the cap, and says so.
 
 Calibrations whose training code (meta.json's ``code_hash``) is not today's are refused:
 ``--any-code`` reports on them without setting a budget."""
@@ -41,12 +41,13 @@ MIN_DOF = 5      # fewer evaluations in the window than seeds + 6: too few to te
 
 def plateau(table: pd.DataFrame, tail: float = TAIL, rise: float = RISE) -> dict:
     """Whether Uniform has stopped rising: the slope of its evaluations over the last
-    ``tail`` of the steps, fitted within seeds (each seed's points less their own mean, so
-    one seed's higher level is not a slope) on every seed's evaluations, and the window's
-    rise at the slope's one-sided 95% upper bound (t, n - seeds - 1 degrees of freedom)
-    held against ``rise`` x the final level. Noise widens the bound, so a noisy curve does
-    not pass by chance, and a window of many evaluations keeps one evaluation from
-    deciding it (one of fewer than :data:`MIN_DOF` degrees of freedom never passes). ``table``: step x seed evaluations (``analysis.stats.curves``)."""
+    ``tail`` of the steps, fitted within seeds (each seed's points less their own mean,
+    so one seed's higher level is not a slope) on every seed's evaluations, and the
+    window's rise at the slope's one-sided 95% upper bound (t, n - seeds - 1 degrees of
+    freedom) held against ``rise`` x the final level. Noise widens the bound, so a noisy
+    curve does not pass by chance, and a window of many evaluations keeps one evaluation
+    from deciding it (one of fewer than :data:`MIN_DOF` degrees of freedom never
+    passes). ``table``: step x seed evaluations (``analysis.stats.curves``)."""
     steps = table.index.to_numpy(dtype=float)
     window = table[steps >= steps[0] + (1 - tail) * (steps[-1] - steps[0])]
     x = window.index.to_numpy(dtype=float)[:, None] - window.index.to_numpy(dtype=float).mean()
