@@ -21,7 +21,7 @@ friction:
   min_interval: 20            # episodes; chosen (the paper gives none)
 calibration:                  # Uniform's long runs that set budgets.quick (conf/experiment/calibrate_budget.yaml)
   steps: 500000                 # the first length tested (then 1M, then the cap)
-  cap: 2000000                  # trained to: 4 x the length from which Uniform (seed 4321) succeeds
+  cap: 4000000                  # trained to (seeds 100-105: at 2M, 1 of seeds 100-102 had learned)
   eval_every: 10000
 budgets:                      # total env steps per run, by budget (conf/budget/)
   smoke: 2048
