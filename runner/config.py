@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import difflib
 import functools
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -67,8 +68,22 @@ def known_keys() -> frozenset:
     return frozenset({*base.keys(), *groups} - {"defaults", "hydra", "_self_"})
 
 
-def validate(cfg: DictConfig) -> None:
-    """Stop at start-up, before any env is built, with one clear line."""
+@dataclass(frozen=True)
+class Setup:
+    """What one run trains with, built from its config once (:func:`validate`) and passed
+    on to the trainer: its random streams, each worker's progression (its own objects:
+    a setup serves one run), the noise, the mapping and PPO's settings."""
+    seeds: dict
+    progressions: list
+    noise: object
+    mapping: dict         # domain.mapping as plain data (each worker builds its Mapping)
+    ppo: dict             # ppo_settings(cfg)
+    eval_every: int       # env steps between evaluations
+
+
+def validate(cfg: DictConfig) -> Setup:
+    """Stop at start-up, before any env is built, with one clear line; else the run's
+    :class:`Setup`, built in checking it."""
     from envs import DOMAINS, register_from_config
     unknown = sorted(set(cfg.keys()) - known_keys())
     if unknown:
@@ -102,12 +117,14 @@ def validate(cfg: DictConfig) -> None:
     if cfg.progression.get("shared") and cfg.vec_env != "dummy":
         _fail("progression.shared", True, "false with vec_env=subproc (a shared teacher "
               "lives in one process: vec_env=dummy)")
-    try:  # the progression checks its own config: build the workers' instances once
-        worker_progressions(cfg)
+    run_seeds = seeds(cfg.seed, int(cfg.workers))
+    try:  # the progression checks its own config: the workers' instances, built once
+        progressions = worker_progressions(cfg, run_seeds)
     except (ValueError, TypeError, KeyError) as e:
         raise ConfigError(f"config error: progression={cfg.progression.name} "
                           f"({cls.__name__}): {e}") from None
-    features = ppo_settings(cfg).get("features_extractor")
+    ppo = ppo_settings(cfg)
+    features = ppo.get("features_extractor")
     if features is not None:
         from runner.networks import FEATURES  # torch, only when one is asked for
         if not isinstance(features, dict) or features.get("name") not in FEATURES:
@@ -116,15 +133,18 @@ def validate(cfg: DictConfig) -> None:
     if cfg.noise.kind not in NOISE_KINDS:
         _fail("noise.kind", cfg.noise.kind, list(NOISE_KINDS))
     try:  # its parameters, from conf/noise/<kind>.yaml
-        noise_for(cfg)
+        noise = noise_for(cfg, run_seeds)
     except (ValueError, TypeError) as e:
         raise ConfigError(f"config error: noise={cfg.noise.kind}: {e}") from None
     if cfg.domain.performance not in PERFORMANCE:
         _fail("domain.performance", cfg.domain.performance, sorted(PERFORMANCE))
+    mapping = OmegaConf.to_container(cfg.domain.mapping, resolve=True)
     try:
-        Mapping.from_config(cfg.domain.mapping)
+        Mapping.from_config(mapping)
     except ValueError as e:
         raise ConfigError(f"config error: domain.mapping: {e}") from None
+    return Setup(run_seeds, progressions, noise, mapping, ppo,
+                 eval_interval(cfg, int(cfg.total_steps)))
 
 
 def ppo_settings(cfg: DictConfig) -> dict:
@@ -169,19 +189,21 @@ def progression_class(p: DictConfig):
     return PROGRESSIONS[p.name]
 
 
-def worker_progressions(cfg: DictConfig) -> list:
-    """Each worker's progression, built by its class from the run's config."""
+def worker_progressions(cfg: DictConfig, run_seeds: dict | None = None) -> list:
+    """Each worker's progression, built by its class from the run's config (``run_seeds``:
+    the run's :func:`seeds`, when the caller has them)."""
     n = int(cfg.workers)
     cls = progression_class(cfg.progression)
     d = cfg.domain
     return cls.from_config(OmegaConf.to_container(cfg.progression, resolve=True), n,
-                           seeds(cfg.seed, n)["progression"],
+                           (run_seeds or seeds(cfg.seed, n))["progression"],
                            worker_steps=cfg.total_steps / n,
                            initial_performance=float(d.initial_performance),
                            target_performance=float(d.target_performance))
 
 
-def noise_for(cfg: DictConfig):
+def noise_for(cfg: DictConfig, run_seeds: dict | None = None):
+    """The run's noise (None without), seeded from the run's :func:`seeds`."""
     kind = cfg.noise.kind
     if kind == "none":
         return None
@@ -189,4 +211,4 @@ def noise_for(cfg: DictConfig):
     from curriculum.noise import PARAMS
     if set(params) != set(PARAMS.get(kind, params)):  # a run spells every value out
         raise ValueError(f"noise {kind!r} takes {list(PARAMS[kind])}, got {sorted(params)}")
-    return make_noise(kind, seeds(cfg.seed, int(cfg.workers))["noise"], **params)
+    return make_noise(kind, (run_seeds or seeds(cfg.seed, int(cfg.workers)))["noise"], **params)

@@ -25,6 +25,7 @@ continues from the next one, and a final run of other phases is retrained alone
 
 from __future__ import annotations
 
+import functools
 import json
 import math
 import shutil
@@ -236,8 +237,8 @@ def run_hts_cr(cfg: DictConfig, out: Path) -> float:
             sub = schedule_cfg(cfg, curriculum, split.source_steps, split.target_steps,
                                run_seed(cfg.seed, k), None)
             sub.progress_bar = False
-            validate(sub)
-            scores.append(run_in_folder(sub, folder / f"run_{k}", train_ppo, quiet=True))
+            train = functools.partial(train_ppo, setup=validate(sub))
+            scores.append(run_in_folder(sub, folder / f"run_{k}", train, quiet=True))
             ties.append(target_training_performance(folder / f"run_{k}"))
             # keep the sub-run's logs, drop its weights
             shutil.rmtree(folder / f"run_{k}" / "ckpt", ignore_errors=True)
@@ -266,7 +267,7 @@ def run_hts_cr(cfg: DictConfig, out: Path) -> float:
     final = final_config(cfg, best)
     final.progress_bar = cfg.get("progress_bar", True)
     final.replace = True    # a final run of other phases: moved aside (final.replaced-<time>)
-    validate(final)
-    value = run_in_folder(final, out / FINAL, train_ppo, quiet=True)
+    value = run_in_folder(final, out / FINAL, functools.partial(train_ppo, setup=validate(final)),
+                          quiet=True)
     record_wall(out)
     return value

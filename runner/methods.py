@@ -1,7 +1,8 @@
 """The methods a run can train, by ``baseline.name``: one registration each.
 
-A method is a ``train(cfg, out) -> final metric`` run inside its folder's lifecycle
-(``runner.folder``), a test of whether it applies to a domain (``None`` when it does,
+A method is a ``train(cfg, out, setup) -> final metric`` run inside its folder's lifecycle
+(``runner.folder``; ``setup``: what ``runner.config.validate`` built from ``cfg``, None to
+build it again), a test of whether it applies to a domain (``None`` when it does,
 else the reason it does not) and, for a method made of run folders of its own, a test of
 whether a finished run must be entered again (``pending(cfg, out)``: why, or ``None``).
 ``none`` is PPO on the progression the config names; a baseline that replaces the
@@ -41,14 +42,14 @@ def register(name: str, train: Train, applies=lambda domain: None,
     DOMAIN_READS[name] = tuple(reads)
 
 
-def _ppo(cfg: DictConfig, out: Path) -> float:
+def _ppo(cfg: DictConfig, out: Path, setup=None) -> float:
     from runner.ppo import train_ppo
-    return train_ppo(cfg, out)
+    return train_ppo(cfg, out, setup)
 
 
-def _rcg(cfg: DictConfig, out: Path) -> float:
+def _rcg(cfg: DictConfig, out: Path, setup=None) -> float:
     from runner.rcg import train_rcg
-    return train_rcg(cfg, out)
+    return train_rcg(cfg, out, setup)
 
 
 def _rcg_applies(domain: DictConfig) -> str | None:
@@ -56,7 +57,7 @@ def _rcg_applies(domain: DictConfig) -> str | None:
     return applies(domain)
 
 
-def _hts_cr(cfg: DictConfig, out: Path) -> float:
+def _hts_cr(cfg: DictConfig, out: Path, setup=None) -> float:  # its runs build their own
     from runner.hts_cr import run_hts_cr
     return run_hts_cr(cfg, out)
 

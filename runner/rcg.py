@@ -20,7 +20,7 @@ from baselines.rcg import ReverseCurriculum
 from curriculum.progression import Constant
 from curriculum.wrapper import CurriculumWrapper
 from envs.protocols import StartStateEnv
-from runner.config import rollout_steps, seeds
+from runner.config import Setup, rollout_steps, validate
 from runner.io import CsvLog
 from runner.ppo import Run
 
@@ -35,10 +35,12 @@ def applies(domain: DictConfig) -> str | None:
             "(envs.protocols.StartStateEnv), which this env does not offer")
 
 
-def train_rcg(cfg: DictConfig, out) -> float:
+def train_rcg(cfg: DictConfig, out, setup: Setup | None = None) -> float:
     """PPO on the starts RCG hands the workers (a plugin of the PPO run)."""
-    s = seeds(cfg.seed, cfg.workers)
-    return Run(cfg, out, plugin=RCGPlugin(cfg, out, s["env"], s["progression"][0])).train()
+    setup = setup or validate(cfg)
+    s = setup.seeds
+    return Run(cfg, out, plugin=RCGPlugin(cfg, out, s["env"], s["progression"][0]),
+               setup=setup).train()
 
 
 class StartList:

@@ -8,6 +8,7 @@ trains it inside the folder's lifecycle (``runner.folder``: ``config.yaml``,
 
 from __future__ import annotations
 
+import functools
 from pathlib import Path
 
 from omegaconf import DictConfig
@@ -44,8 +45,9 @@ def check_out_dir(out: Path) -> None:
 def run(cfg: DictConfig, out_dir: Path, quiet: bool = False) -> float:
     """Train one run into ``out_dir`` (or resume it, or skip it when finished); returns
     the final evaluation metric."""
-    validate(cfg)
+    setup = validate(cfg)
     out = Path(out_dir)
     check_out_dir(out)
     method = method_for(cfg)
-    return run_in_folder(cfg, out, method.train, quiet, method.pending)
+    return run_in_folder(cfg, out, functools.partial(method.train, setup=setup), quiet,
+                         method.pending)

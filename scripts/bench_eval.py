@@ -23,7 +23,9 @@ import torch
 from stable_baselines3 import PPO
 
 from runner.compose import compose
-from runner.ppo import Evaluator, build_venv, ppo_kwargs, worker_factories
+from runner.config import validate
+from runner.evaluation import Evaluator
+from runner.ppo import build_venv, ppo_kwargs, worker_factories
 
 torch.set_num_threads(1)
 
@@ -36,9 +38,10 @@ def timed(fn) -> float:
 
 def one_evaluation(domain: str, repeats: int) -> dict:
     cfg = compose(f"domain={domain}", "method=target", "workers=1")
-    venv = build_venv(cfg, worker_factories(cfg))
-    model = PPO("MlpPolicy", venv, device="cpu", seed=0, verbose=0, **ppo_kwargs(cfg))
-    evaluate = Evaluator(cfg)
+    setup = validate(cfg)
+    venv = build_venv(cfg, worker_factories(cfg, setup))
+    model = PPO("MlpPolicy", venv, device="cpu", seed=0, verbose=0, **ppo_kwargs(setup.ppo))
+    evaluate = Evaluator(cfg, setup.seeds["eval"])
     times = {False: [], True: []}
     metric = {}
     for _ in range(repeats + 1):  # the first round builds the kept envs: not timed

@@ -21,6 +21,7 @@ from stable_baselines3.common.monitor import Monitor
 
 import envs
 from runner.compose import compose
+from runner.config import ppo_settings
 from runner.ppo import build_venv, ppo_kwargs, worker_factories
 
 torch.set_num_threads(1)
@@ -35,7 +36,7 @@ def bare(domain: str, seed: int):
 
 def rate(cfg, fns, steps: int) -> float:
     venv = build_venv(cfg, fns)
-    model = PPO("MlpPolicy", venv, device="cpu", seed=0, verbose=0, **ppo_kwargs(cfg))
+    model = PPO("MlpPolicy", venv, device="cpu", seed=0, verbose=0, **ppo_kwargs(ppo_settings(cfg)))
     t0 = time.perf_counter()
     model.learn(steps)
     out = model.num_timesteps / (time.perf_counter() - t0)

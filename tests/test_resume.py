@@ -4,6 +4,7 @@ worker is checkpointed mid-episode (env, physics, episode accumulators) with wha
 holds of it, after PPO's update. A real process is killed, not a patched method."""
 
 import json
+import pickle
 import signal
 import subprocess
 import sys
@@ -124,3 +125,26 @@ def test_a_counted_row_damaged_on_disk_is_said_in_one_line(tmp_path, capsys):
     assert len(err) == 1 and "1 of the 3 rows its checkpoint counted are missing" in err[0]
     again.append([{"step": 2, "metric": 0.5}])
     assert (tmp_path / "eval.csv").read_text() == text
+
+
+def test_a_checkpoint_of_an_older_version_is_refused_in_one_line(tmp_path):
+    from runner import checkpoint
+    step = tmp_path / "ckpt" / "step_000000004096"
+    step.mkdir(parents=True)
+    (step / "state.pkl").write_bytes(pickle.dumps({"version": 1, "workers": []}))
+    (tmp_path / "ckpt" / "latest").write_text(step.name + "\n")
+    with pytest.raises(checkpoint.CheckpointError, match="version 1 .*replace=true"):
+        checkpoint.load(tmp_path)
+
+
+def test_ppo_keeps_its_rollout_state_where_a_checkpoint_reads_it():
+    """SB3 keeps the rollout state between two ``learn`` calls in private attributes,
+    which checkpoints save: an SB3 that renames one fails here, not in a resume."""
+    import gymnasium as gym
+    from stable_baselines3 import PPO
+
+    from runner import checkpoint
+    model = PPO("MlpPolicy", gym.make("CartPole-v1"), n_steps=64, batch_size=64,
+                n_epochs=1, device="cpu")
+    model.learn(64)
+    assert [a for a in checkpoint.PPO_IN_FLIGHT if not hasattr(model, a)] == []
