@@ -8,8 +8,8 @@ export MUJOCO_GL ?= disable
 # committed aggregate results/runs.csv where neither is there; or folders / a runs.csv
 RUNS    ?=
 # every archived run's traces (the shell's glob: after `make archive` has copied the new runs)
-TRACES   = $(PY) scripts/run_traces.py results/runs/*/*/seed=* --out results/traces.csv \
-           && $(PY) scripts/hts_cr_report.py results/runs/*/hts_cr*/seed=* --out results/hts_cr
+TRACES   = $(PY) -m analysis.traces results/runs/*/*/seed=* --out results/traces.csv \
+           && $(PY) -m analysis.hts_cr_report results/runs/*/hts_cr*/seed=* --out results/hts_cr
 # the sweep plans `make status` reports on, the comparison first
 PLANS   := results/plans/table_sota.txt $(filter-out results/plans/table_sota.txt,$(sort $(wildcard results/plans/*.txt)))
 
@@ -28,7 +28,7 @@ $(STAMP): pyproject.toml constraints.txt
 run: $(STAMP)  ## install if needed, then run the default experiment
 	$(PY) train.py
 	@echo "the run: outputs/gridworld/friction_sampling/seed=0 (eval.csv, curriculum.csv, meta.json);"
-	@echo "  its curves: .venv/bin/python scripts/plot_run.py outputs/gridworld/friction_sampling/seed=0"
+	@echo "  its curves: .venv/bin/python -m analysis.plot_run outputs/gridworld/friction_sampling/seed=0"
 
 test: $(STAMP)  ## the fast test suite
 	$(PY) -m pytest -q
@@ -48,11 +48,11 @@ figures: $(STAMP)  ## learning curves from the same runs as tables, and Figures 
 	$(PY) -m analysis.figures $(if $(RUNS),--runs $(RUNS)) --out results/figures
 
 archive: $(STAMP)  ## copy finished runs' small files (and unfinished HTS-CR searches) to results/runs/, then make traces
-	$(PY) scripts/archive.py
+	$(PY) -m analysis.archive
 	$(TRACES)
 
 restore: $(STAMP)  ## on a fresh machine: bring results/runs/ back into outputs/, so sweeps skip and continue
-	$(PY) scripts/archive.py --restore
+	$(PY) -m analysis.archive --restore
 
 traces: $(STAMP)  ## every archived run's peak, end, c and performance by quarter, target episodes and wall time (results/traces.csv); HTS-CR's scores, final runs and phases (results/hts_cr_*.csv)
 	$(TRACES)
@@ -64,7 +64,7 @@ seed-plan: $(STAMP)  ## the seeds to add where a claim's verdict can still chang
 	$(PY) -m analysis.seed_plan $(if $(RUNS),--runs $(RUNS))
 
 status: $(STAMP)  ## where each sweep of results/plans/ stands (done, started, to do, core-hours left), into results/sweep_status.md
-	$(PY) scripts/sweep_status.py --plan $(PLANS) --out results/sweep_status.md
+	$(PY) -m analysis.status --plan $(PLANS) --out results/sweep_status.md
 
 slurm-check: $(STAMP)  ## a one-node Slurm here (root; apt), a 4-run sweep through it, checked (not in make test)
 	PY=$(PY) scripts/slurm_check.sh

@@ -458,6 +458,11 @@ def main(argv=None) -> list[Path]:
     ours, paper, by_area = claim_cells(df)
     claims.write_text(claims_markdown(ours, paper, command, by_area))
     written += [agg, claims]
+    if args.out.resolve() == (Path(__file__).resolve().parents[1] / "results"):
+        from analysis.readme import update
+        readme = args.out.resolve().parent / "README.md"
+        if update(readme, args.out / "tables" / "sota.md"):
+            print(f"{readme}: its headline table rewritten")
     print(f"{df.run.nunique()} runs from {' and '.join(map(str, args.runs))}, "
           f"{len(skipped)} skipped -> "
           f"{len(written)} table files in {args.out / 'tables'}")

@@ -12,13 +12,11 @@ variants were compared (on calibration seeds, never the evaluation seeds).
 from __future__ import annotations
 
 import argparse
-import sys
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from analysis.collect import collect  # noqa: E402
-from analysis.stats import area_under_curve, best_performance, final_performance  # noqa: E402
+from analysis.collect import collect
+from analysis.stats import area_under_curve, best_performance, final_performance
 
 
 def group_stats(group: Path) -> dict:

@@ -12,14 +12,12 @@ changed (runs made with the sequential one could not then be reused)."""
 from __future__ import annotations
 
 import argparse
-import sys
 from pathlib import Path
 
 import numpy as np
 from scipy import stats
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-from scripts.eval_modes import evaluations, load_policy  # noqa: E402
+from analysis.policy import evaluations, load_policy
 
 
 def agreement(run: Path, repeats: int) -> dict:

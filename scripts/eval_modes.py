@@ -10,43 +10,11 @@ one policy (the basis of ``domain.eval.deterministic``, docs/design.md)."""
 from __future__ import annotations
 
 import argparse
-import sys
 from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-import envs  # noqa: E402
-
-
-def model_path(run: Path) -> Path:
-    if (run / "model.zip").exists():
-        return run / "model.zip"
-    latest = run / "ckpt" / "latest"
-    if latest.exists():
-        return run / "ckpt" / latest.read_text().strip() / "model.zip"
-    sys.exit(f"{run}: no model.zip and no checkpoint")
-
-
-def load_policy(run: Path):
-    """A run's config and its trained (or latest checkpointed) PPO model."""
-    from omegaconf import OmegaConf
-    from stable_baselines3 import PPO
-    return OmegaConf.load(run / "config.yaml"), PPO.load(model_path(run), device="cpu")
-
-
-def evaluations(cfg, policy, episodes: int, repeats: int) -> np.ndarray:
-    """The run's evaluation metric of ``policy`` with evaluation seeds 1000, 1001, ...
-    (``repeats`` of them, torch seeded alike for each), never a run's own eval seed."""
-    import torch
-    from omegaconf import OmegaConf
-    env_kwargs = OmegaConf.to_container(cfg.domain.env, resolve=True)
-    values = []
-    for k in range(repeats):
-        torch.manual_seed(1000 + k)
-        values.append(envs.evaluate(cfg.domain.name, policy, episodes, 1000 + k,
-                                    **env_kwargs)["metric"])
-    return np.array(values)
+from analysis.policy import evaluations, load_policy, model_path
 
 
 def main(argv=None) -> dict:

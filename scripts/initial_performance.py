@@ -14,57 +14,14 @@ the grid world), so it would start the window at or past the target."""
 from __future__ import annotations
 
 import argparse
-import sys
-from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-import envs  # noqa: E402
-from analysis.stats import mean_ci  # noqa: E402
-from curriculum.performance import Episode, get_performance  # noqa: E402
-from envs._task import rollout  # noqa: E402
+import envs
+from analysis.policy import measure
 
-HELD = {"gridworld", "predator_prey", "hfo"}   # held by the env; the mazes: zero action
 # deterministic no-action episodes: one episode measures them exactly
 EXACT = {"gridworld", "point_maze", "directional_point_maze", "ant_maze", "hfo"}
-
-
-def env_at(domain: str, c: float, **overrides):
-    """The domain's configured env (with ``overrides``) set to the task of complexity ``c``."""
-    env = envs.make(domain, **{**dict(envs.domain_config(domain).env), **overrides})
-    env.set_task(envs.domain_mapping(domain)(c))
-    return env
-
-
-def measure(domain: str, agent="still", episodes: int = 100, seed: int = 0,
-            c: float = 0.0):
-    """``(mean, half-width, n)`` of the performance at complexity ``c`` (friction's
-    window: 0) of ``agent`` (``still``, ``random``, or a policy: observation -> action)
-    over ``episodes`` episodes."""
-    cfg = envs.domain_config(domain)
-    env = env_at(domain, c, **({"hold_agent": True} if agent == "still" and domain in HELD else {}))
-    perf = get_performance(cfg.performance)
-    space = env.action_space
-    space.seed(seed)
-    if callable(agent):
-        policy = agent
-    elif agent == "random":
-        def policy(obs):
-            return space.sample()
-    elif domain in HELD:
-        def policy(obs):
-            return 0  # ignored: the env holds the agent
-    else:
-        zero = np.zeros(space.shape, space.dtype)
-
-        def policy(obs):
-            return zero
-    values = []
-    for k in range(episodes):
-        r = rollout(env, policy, seed + k)
-        values.append(perf(Episode(r["return"], r["length"], r["success"])))
-    return mean_ci(values)
 
 
 def main(argv=None) -> dict:

@@ -13,14 +13,11 @@ policies (the same starts), torch seeded with 0."""
 from __future__ import annotations
 
 import argparse
-import sys
 from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-from scripts.eval_modes import load_policy, model_path  # noqa: E402
-from scripts.initial_performance import env_at, measure  # noqa: E402
+from analysis.policy import env_at, load_policy, measure, model_path
 
 
 def mean_actions(domain: str, model, c: float, episodes: int, seed: int = 0):

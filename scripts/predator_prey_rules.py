@@ -13,14 +13,11 @@ episodes to the 1,000-step cap, and catches per episode."""
 from __future__ import annotations
 
 import argparse
-import sys
-from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-from envs.predator_prey import PredatorPrey  # noqa: E402
-from envs.scripted import FleeAndForage  # noqa: E402
+from envs.predator_prey import PredatorPrey
+from envs.scripted import FleeAndForage
 
 # the rule sets measured: name -> (env keyword arguments, target-task overrides); today's
 # rules first

@@ -11,14 +11,11 @@ Then the iteration arithmetic at the quick budget (``runner.rcg.iteration_plan``
 from __future__ import annotations
 
 import argparse
-import sys
-from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-from runner.compose import compose as compose_config  # noqa: E402
-from runner.rcg import Walker, iteration_plan  # noqa: E402
+from runner.compose import compose as compose_config
+from runner.rcg import Walker, iteration_plan
 
 MAZES = ("point_maze", "directional_point_maze", "ant_maze")
 

@@ -1,7 +1,6 @@
 import json
 import shutil
 import re
-import sys
 
 import numpy as np
 import pandas as pd
@@ -175,11 +174,7 @@ def test_hts_cr_smoke_run(compose_cfg, tmp_path, domain):
 
 @pytest.mark.parametrize("domain", ["point_maze", "directional_point_maze"])
 def test_rcg_walks_cover_about_a_cell_of_path_distance(domain):
-    sys.path.insert(0, "scripts")
-    try:
-        from rcg_walks import compose, farthest
-    finally:
-        sys.path.pop(0)
+    from scripts.rcg_walks import compose, farthest
     b = compose(domain).baseline
     far = farthest(domain, int(b.walk_action_repeat), 60, int(b.walk_length), seed=3)
     assert 0.7 <= far.mean() <= 1.5
@@ -282,7 +277,7 @@ def test_an_archived_hts_cr_search_continues_on_a_fresh_machine(compose_cfg, tmp
     """Interrupted, archived (small files only), restored into an empty outputs/, and
     relaunched: the search goes on from its finished scores to the same result."""
     import runner.run as rr
-    from scripts.archive import archive, restore
+    from analysis.archive import archive, restore
     cfg = compose_cfg(*SMALL_HTS_CR)
     full = run(cfg, tmp_path / "full/gridworld/hts_cr/seed=0")
     first = tmp_path / "machine1"

@@ -18,23 +18,14 @@ def test_plot_progressions_writes_figure(tmp_path, monkeypatch):
 
 
 def test_bench_envs_prints_every_domain(capsys):
-    from importlib import import_module
-    sys.path.insert(0, "scripts")
-    try:
-        bench = import_module("bench_envs")
-    finally:
-        sys.path.pop(0)
+    from scripts import bench_envs as bench
     bench.main(["--repeats", "1", "--scale", "0.01", "--domains", "gridworld", "point_maze"])
     out = capsys.readouterr().out
     assert "gridworld" in out and "point_maze" in out and "steps/s" in out
 
 
 def test_target_episodes_tells_never_reached_from_reached_and_failed(tmp_path, capsys):
-    sys.path.insert(0, "scripts")
-    try:
-        from target_episodes import main
-    finally:
-        sys.path.pop(0)
+    from analysis.target_episodes import main
     cols = "step,worker,complexity,performance\n"
     (tmp_path / "reached").mkdir()
     (tmp_path / "reached/curriculum.csv").write_text(
@@ -50,11 +41,7 @@ def test_target_episodes_tells_never_reached_from_reached_and_failed(tmp_path, c
 
 
 def test_run_traces_splits_training_by_the_budget_and_finds_the_peak(tmp_path, capsys):
-    sys.path.insert(0, "scripts")
-    try:
-        from run_traces import main
-    finally:
-        sys.path.pop(0)
+    from analysis.traces import main
     run = tmp_path / "friction/seed=0"
     run.mkdir(parents=True)
     (run / "meta.json").write_text('{"total_steps": 100}')
@@ -82,11 +69,7 @@ def test_run_traces_splits_training_by_the_budget_and_finds_the_peak(tmp_path, c
 def test_configured_initial_performance_matches_a_fresh_no_action_measurement(domain):
     """Within 10% of (target - initial); one episode where no-action episodes are exact,
     otherwise enough that the interval fits inside that tolerance too."""
-    sys.path.insert(0, "scripts")
-    try:
-        from initial_performance import EXACT, measure
-    finally:
-        sys.path.pop(0)
+    from scripts.initial_performance import EXACT, measure
     cfg = envs.domain_config(domain)
     tolerance = 0.1 * (cfg.target_performance - cfg.initial_performance)
     m, hw, _ = measure(domain, "still", 1 if domain in EXACT else 100, seed=11)
@@ -96,8 +79,7 @@ def test_configured_initial_performance_matches_a_fresh_no_action_measurement(do
 
 
 def test_bench_ppo_runs_the_runs_ppo(capsys):
-    sys.path.insert(0, "scripts")
-    import bench_ppo
+    from scripts import bench_ppo
     bench_ppo.main(["--steps", "1024", "--repeats", "1", "--domains", "gridworld"])
     out = capsys.readouterr().out.splitlines()
     assert out[0].split() == ["domain", "bare", "steps/s", "wrapped", "steps/s", "ratio"]
@@ -134,11 +116,7 @@ def test_bench_eval_times_one_evaluation_and_a_whole_run_both_ways(capsys):
 
 def test_sweep_status_expands_a_plan_and_costs_what_is_left(tmp_path):
     import json
-    sys.path.insert(0, "scripts")
-    try:
-        from sweep_status import _hours_left, _per_budget, report, status
-    finally:
-        sys.path.pop(0)
+    from analysis.status import _hours_left, _per_budget, report, status
 
     def meta(root, rel, **kw):
         (root / rel).mkdir(parents=True)
@@ -211,7 +189,7 @@ def _calibration_curves(level, seeds=3, steps=4_000_000, every=50_000, noise=0.0
 
 
 def test_the_plateau_test_passes_a_level_and_fails_a_rise_or_a_noisy_window():
-    from scripts.calibrate_budget import calibrate, plateau
+    from analysis.calibrate_budget import calibrate, plateau
     learned = _calibration_curves(lambda s: np.minimum(s / 1_000_000, 1.0) * 0.9)
     rising = _calibration_curves(lambda s: 0.2 * s / 4_000_000)
     assert plateau(learned)["passed"] and not plateau(rising)["passed"]
@@ -230,7 +208,7 @@ def test_the_plateau_test_passes_a_level_and_fails_a_rise_or_a_noisy_window():
 
 def test_a_calibration_of_other_training_code_is_refused(tmp_path):
     import json
-    from scripts.calibrate_budget import load
+    from analysis.calibrate_budget import load
     run = tmp_path / "uniform/seed=100"
     run.mkdir(parents=True)
     (run / "meta.json").write_text(json.dumps({"status": "finished", "code_hash": "0" * 16}))

@@ -114,7 +114,7 @@ def test_each_teacher_trains_a_smoke_run_on_every_domain(compose_cfg, tmp_path, 
 def test_a_teachers_run_logs_its_state_and_plots_its_sampling(compose_cfg, tmp_path):
     import pandas as pd
 
-    from scripts.plot_run import plot_run, sampling_heatmap
+    from analysis.plot_run import plot_run, sampling_heatmap
     cfg = compose_cfg("domain=gridworld", "method=spdl", "budget=smoke",
                       "total_steps=8192", "progression.update_every=10")
     run(cfg, tmp_path / "r", quiet=True)

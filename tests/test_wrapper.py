@@ -140,8 +140,9 @@ def test_reading_the_complexity_draws_nothing():
 
 
 def test_a_curriculum_saved_beside_the_model_resumes_as_it_was(tmp_path):
-    """The README's recipe: pickle the wrapper's state_dict next to the SB3 model; a
-    wrapper built the same way and given it draws what the first would have drawn."""
+    """The library's recipe (docs/usage.md): pickle the wrapper's state_dict next to the
+    SB3 model; a wrapper built the same way and given it draws what the first would have
+    drawn."""
     import pickle
     first = CurriculumWrapper(Corridor(), Friction(5, 10.0, 0.0, seed=1), MAPPING, "return")
     first.reset(seed=0)

@@ -31,7 +31,7 @@ budgets:                      # total env steps per run, by budget (conf/budget/
   smoke: 4096
   quick: 3850000              # the calibration rule (docs/design.md, "Budgets"): Uniform
                                 # (seed 100 alone, 4M) first reaches 90% of its final 0.567
-                                # at 1,906,688 steps: scripts/calibrate_budget.py
+                                # at 1,906,688 steps: analysis/calibrate_budget.py
   long: 10000000
 ppo: {}                       # overrides of conf/ppo/ppo.yaml for this domain
 rcg:

@@ -27,7 +27,7 @@ budgets:                      # total env steps per run, by budget (conf/budget/
   smoke: 4096
   quick: 2700000              # the calibration rule (docs/design.md, "Budgets"): Uniform's mean
                                 # (seeds 100-102, 3M each) first reaches 90% of its final 1.000
-                                # at 1,331,200 steps: scripts/calibrate_budget.py
+                                # at 1,331,200 steps: analysis/calibrate_budget.py
   long: 5000000
 ppo: {}                       # overrides of conf/ppo/ppo.yaml for this domain
 rcg:

@@ -36,6 +36,6 @@ budgets:
   quick: 1000000              # the calibration rule (docs/design.md, "Budgets"): Uniform's mean
                                 # (seeds 100-102, 1M each) first reaches 90% of its final 0.542
                                 # at 525,824 steps; twice that is past the calibration's 1M,
-                                # the cap: scripts/calibrate_budget.py
+                                # the cap: analysis/calibrate_budget.py
   long: 3000000
 ppo: {}

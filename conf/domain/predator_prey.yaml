@@ -40,7 +40,7 @@ budgets:                      # total env steps per run, by budget (conf/budget/
   quick: 2000000              # the calibration rule (docs/design.md, "Budgets"): Uniform's mean
                                 # (seeds 100-102, 2M each, γ 0.95 and the CNN) first reaches 90%
                                 # of its final 354.0 steps at 1,689,600; twice that is past the
-                                # calibration's 2M, the cap: scripts/calibrate_budget.py
+                                # calibration's 2M, the cap: analysis/calibrate_budget.py
   long: 5000000
 ppo:                          # overrides of conf/ppo/ppo.yaml for this domain, the same
                               # for every method (docs/design.md, "PPO"): measured at the

@@ -3,7 +3,7 @@
 # reference, on seeds that are not the evaluation seeds 0-4, into calibration/ (not
 # outputs/, so the tables never read them):
 #   python train.py -m +experiment=calibrate_budget domain=gridworld hydra/launcher=joblib hydra.launcher.n_jobs=2
-#   python scripts/calibrate_budget.py calibration/gridworld/uniform
+#   python -m analysis.calibrate_budget calibration/gridworld/uniform
 # Each run trains to the domain's calibration.cap; the script finds the shortest length
 # (calibration.steps, doubled, ..., the cap) at which Uniform plateaus. The ant: one seed.
 defaults:

@@ -3,7 +3,7 @@
 # budget on one seed outside the evaluation seeds 0-4, into checks/ (never read by the
 # tables); the note shows each curve and trace:
 #   python train.py -m +experiment=domain_checks domain=predator_prey progress_bar=false hydra/launcher=joblib hydra.launcher.n_jobs=2
-#   python scripts/plot_run.py checks/predator_prey/friction_sampling/seed=1234
+#   python -m analysis.plot_run checks/predator_prey/friction_sampling/seed=1234
 defaults:
   - override /budget: quick
 seed: 1234

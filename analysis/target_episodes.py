@@ -5,8 +5,8 @@ the mazes). It reads only ``curriculum.csv``, so it tells apart a method that ne
 reaches the target from one that reaches it and fails there. For RCG the complexity is
 the start's path distance over the target start's (``runner/rcg.py``).
 
-    python scripts/target_episodes.py outputs/point_maze/*/seed=*
-    python scripts/target_episodes.py results/runs/point_maze/*/seed=*   # the archive
+    python -m analysis.target_episodes outputs/point_maze/*/seed=*
+    python -m analysis.target_episodes results/runs/point_maze/*/seed=*   # the archive
 """
 
 from __future__ import annotations

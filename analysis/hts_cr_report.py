@@ -7,20 +7,18 @@ measure: success in the mazes and HFO, survival in predator-prey, the clipped re
 the grid world) over the phase's first and last fifth, so which jumps between sources PPO
 bridges within a phase, and which it does not, is read, not guessed:
 
-    python scripts/hts_cr_report.py results/runs/*/hts_cr/seed=* --out results/hts_cr
+    python -m analysis.hts_cr_report results/runs/*/hts_cr/seed=* --out results/hts_cr
 
 writes ``results/hts_cr_finals.csv`` and ``results/hts_cr_phases.csv``."""
 
 from __future__ import annotations
 
 import argparse
-import sys
 from pathlib import Path
 
 import pandas as pd
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-from analysis.collect import best_scored, run_file  # noqa: E402
+from analysis.collect import best_scored, run_file
 
 
 def phases(run: Path) -> list[dict]:

@@ -1,11 +1,11 @@
 """The trace figures the notes quote, one row per run: the evaluation curve's peak (and
 its step) and last value; the training episodes' mean complexity and mean performance in
-each quarter of the budget; and, from ``scripts/target_episodes.py``, the first step at
+each quarter of the budget; and, from ``analysis/target_episodes.py``, the first step at
 the target and the episodes played there. It reads ``eval.csv``, ``curriculum.csv`` and
 ``meta.json`` only, so it works on the thinned archive as on ``outputs/``.
 
-    python scripts/run_traces.py results/runs/ant_maze/friction_sampling/seed=*
-    python scripts/run_traces.py outputs/predator_prey/*/seed=* --parts 5
+    python -m analysis.traces results/runs/ant_maze/friction_sampling/seed=*
+    python -m analysis.traces outputs/predator_prey/*/seed=* --parts 5
     make traces    # every archived run, by quarter, with its wall time: results/traces.csv
 """
 
@@ -16,9 +16,9 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
-from target_episodes import target_columns  # this folder, on the path when run as a script
 
 from analysis.collect import eval_path, run_file
+from analysis.target_episodes import target_columns
 from runner.folder import wall_whole
 from runner.io import read_json
 

@@ -1,8 +1,8 @@
 """Where a sweep stands, from each run folder's ``meta.json`` under ``outputs/`` and the
 archive ``results/runs/`` (a run in both counts once):
 
-    python scripts/sweep_status.py [roots ...]                  # every run found
-    python scripts/sweep_status.py --plan results/plans/*.txt   # what each plan has left
+    python -m analysis.status [roots ...]                  # every run found
+    python -m analysis.status --plan results/plans/*.txt   # what each plan has left
     make status                                                 # every plan, into results/sweep_status.md
 
 Without a plan: per domain and method, the runs finished and not, their commits and wall
@@ -23,7 +23,6 @@ from __future__ import annotations
 
 import argparse
 import itertools
-import sys
 from collections import defaultdict
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -31,10 +30,9 @@ from pathlib import Path
 from omegaconf import OmegaConf
 
 REPO = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(REPO))
 
-from runner.folder import run_folders, wall_whole  # noqa: E402
-from runner.io import now, read_json  # noqa: E402
+from runner.folder import run_folders, wall_whole
+from runner.io import now, read_json
 
 ROOTS = (REPO / "outputs", REPO / "results" / "runs")
 
@@ -263,7 +261,7 @@ def report(plans: list[Path], roots=ROOTS) -> str:
     overall = _cells((rel, scale, states[rel]) for rel, (scale, _) in unique.items())
     per_budget = _per_budget(overall)
     parts = ["# Where the sweeps stand\n",
-             f"Written by `make status` (`scripts/sweep_status.py`) at {now()} from the run "
+             f"Written by `make status` (`analysis/status.py`) at {now()} from the run "
              "folders under `outputs/` and `results/runs/`; each plan file holds its sweep "
              "commands. Core-hours at a core per run.\n"]
     for p in plans:

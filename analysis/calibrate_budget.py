@@ -2,7 +2,7 @@
 "Budgets"), a rule that looks at none of the compared curricula:
 
     python train.py -m +experiment=calibrate_budget domain=<d> hydra/launcher=joblib hydra.launcher.n_jobs=2
-    python scripts/calibrate_budget.py calibration/<d>/uniform
+    python -m analysis.calibrate_budget calibration/<d>/uniform
 
 The calibration runs train to the domain's ``calibration.cap``. The calibration's length
 is the shortest of ``calibration.steps``, twice that, four times ..., and the cap, at
@@ -28,10 +28,9 @@ import numpy as np
 import pandas as pd
 from scipy import stats
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-from analysis.stats import curves  # noqa: E402
-from runner.folder import REPO, run_folders  # noqa: E402
-from runner.io import code_hash, read_json  # noqa: E402
+from analysis.stats import curves
+from runner.folder import REPO, run_folders
+from runner.io import code_hash, read_json
 
 TAIL = 1 / 3     # the plateau test's window: the last third of the calibration's steps
 RISE = 0.10      # plateaued: the rise over that window, at its 95% upper bound, is at most

@@ -3,7 +3,7 @@ fed the progression, and the evaluation on the target task beneath. A teacher's 
 (ALP-GMM, SPDL: a ``teacher.csv`` beside ``curriculum.csv``) adds, per worker, a heat
 map of the complexities it drew against env steps: its sampling distribution over time.
 
-    python scripts/plot_run.py RUN_DIR [--out FILE.png] [--window 50]
+    python -m analysis.plot_run RUN_DIR [--out FILE.png] [--window 50]
 
 RUN_DIR is a run folder under ``outputs/`` or its copy in the archive ``results/runs/``
 (read from there when ``outputs/`` lacks it); the plot goes beside the run, under

@@ -1,8 +1,8 @@
 """Keep finished runs when ``outputs/`` does not survive a machine, and bring them back.
 
-    python scripts/archive.py                 # outputs/ -> results/runs/ (commit it)
-    python scripts/archive.py --restore       # results/runs/ -> outputs/ (a fresh machine)
-    python scripts/archive.py --calibration   # calibration/ -> results/calibration/
+    python -m analysis.archive                 # outputs/ -> results/runs/ (commit it)
+    python -m analysis.archive --restore       # results/runs/ -> outputs/ (a fresh machine)
+    python -m analysis.archive --calibration   # calibration/ -> results/calibration/
 
 The archive holds each run's small files: ``config.yaml``, ``meta.json``, ``eval.csv``
 and RCG's ``rcg.csv`` / HTS-CR's ``hts_cr_search.csv``, and, thinned and gzipped, its
@@ -28,13 +28,11 @@ from __future__ import annotations
 import argparse
 import json
 import shutil
-import sys
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from analysis.collect import ARCHIVE_DIGITS as DIGITS  # noqa: E402
-from runner.folder import run_folders  # noqa: E402
+from analysis.collect import ARCHIVE_DIGITS as DIGITS
+from runner.folder import run_folders
 
 KEEP = ("config.yaml", "meta.json", "eval.csv", "rcg.csv", "hts_cr_search.csv")
 SUB_KEEP = ("config.yaml", "meta.json", "eval.csv")
