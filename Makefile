@@ -3,13 +3,15 @@ PY      := .venv/bin/python
 STAMP   := .venv/.installed
 export MUJOCO_GL ?= disable
 
-.PHONY: help install run test test-full bench tables figures archive restore plans traces seed-plan status slurm-check clean
+.PHONY: help install run test test-full bench tables figures archive restore plans traces budgets seed-plan status slurm-check clean
 # unset: outputs/ and its archive results/runs/ (a run in both counts once), or the
 # committed aggregate results/runs.csv where neither is there; or folders / a runs.csv
 RUNS    ?=
 # every archived run's traces (the shell's glob: after `make archive` has copied the new runs)
 TRACES   = $(PY) -m analysis.traces results/runs/*/*/seed=* --out results/traces.csv \
            && $(PY) -m analysis.hts_cr_report results/runs/*/hts_cr*/seed=* --out results/hts_cr
+# the domains whose budget calibrations results/calibration/ holds (make budgets)
+CALIBRATED := gridworld point_maze directional_point_maze ant_maze hfo predator_prey
 # the sweep plans `make status` reports on, the comparison first
 PLANS   := results/plans/table_sota.txt $(filter-out results/plans/table_sota.txt,$(sort $(wildcard results/plans/*.txt)))
 
@@ -62,6 +64,9 @@ plans: $(STAMP)  ## each table's sweeps (results/plans/, conf/experiment/table_*
 
 seed-plan: $(STAMP)  ## the seeds to add where a claim's verdict can still change, within a cap (results/plans/seeds.txt)
 	$(PY) -m analysis.seed_plan $(if $(RUNS),--runs $(RUNS))
+
+budgets: $(STAMP)  ## each domain's archived budget calibration, reported by the rule, into results/calibration/budgets.txt
+	for d in $(CALIBRATED); do $(PY) -m analysis.calibrate_budget results/calibration/$$d --any-code || exit 1; done > results/calibration/budgets.txt
 
 status: $(STAMP)  ## where each sweep of results/plans/ stands (done, started, to do, core-hours left), into results/sweep_status.md
 	$(PY) -m analysis.status --plan $(PLANS) --out results/sweep_status.md

@@ -1,5 +1,6 @@
 import runpy
 import sys
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -217,3 +218,17 @@ def test_a_calibration_of_other_training_code_is_refused(tmp_path):
         load(tmp_path / "uniform", any_code=False)
     table, _ = load(tmp_path / "uniform", any_code=True)
     assert list(table.index) == [0, 1000]
+
+
+def test_the_committed_budget_report_is_what_the_calibrations_give(capsys):
+    """``results/calibration/budgets.txt`` (``make budgets``) is generated: the rule on
+    every archived calibration gives it again, line for line."""
+    import re
+
+    from analysis.calibrate_budget import main
+    from tests.conftest import REPO
+    domains = re.search(r"^CALIBRATED := (.+)$", (REPO / "Makefile").read_text(), re.M)
+    capsys.readouterr()
+    for d in domains.group(1).split():
+        main([str(Path("results/calibration") / d), "--any-code"])
+    assert capsys.readouterr().out == (REPO / "results/calibration/budgets.txt").read_text()

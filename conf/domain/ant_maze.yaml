@@ -6,18 +6,13 @@ env: {}
 mapping:
   start_distance: {easy: 1.0, hard: 6.0}    # cells along the corridor to the goal
 performance: return
-initial_performance: 0.0      # measured, exact: the zero action never reaches the goal
-                              # (python scripts/initial_performance.py)
+initial_performance: 0.0      # measured (docs/design.md, "Starting performances")
 target_performance: 0.5
 eval:
-  episodes: 30                # 10 gave a success rate with a standard error of 0.17 per
-                              # evaluation (the calibration's Uniform run, from the scatter
-                              # of neighbouring evaluations): the highest of 20 such points
-                              # sits well above the curve. 30: about 0.09, as the mazes
+  episodes: 30                # starts uniform over the free space; 30 so that one evaluation's
+                              # noise decides nothing (docs/design.md, "Evaluation")
   metric: success
-  deterministic: false        # the policy's own stochastic actions, the rule of every domain
-                              # (scripts/eval_modes.py, Uniform seed 100 at 614k: greedy 0.187
-                              # sd 0.034, stochastic 0.133 sd 0.056; docs/design.md, "Evaluation")
+  deterministic: false        # the policy's own stochastic actions (docs/design.md, "Evaluation")
   threshold: 0.8                # sample efficiency: env steps to first reach this
 workers: 8
 friction:
@@ -29,9 +24,8 @@ calibration:                  # Uniform's long runs that set budgets.quick (conf
   episodes: 30                 # so that one evaluation's noise (10 episodes: +-0.15) decides nothing
 budgets:                      # total env steps per run, by budget (conf/budget/)
   smoke: 4096
-  quick: 3850000              # the calibration rule (docs/design.md, "Budgets"): Uniform
-                                # (seed 100 alone, 4M) first reaches 90% of its final 0.567
-                                # at 1,906,688 steps: analysis/calibrate_budget.py
+  quick: 3850000              # env steps: the calibration rule (docs/design.md, "Budgets";
+                                # results/calibration/budgets.txt)
   long: 10000000
 ppo: {}                       # overrides of conf/ppo/ppo.yaml for this domain
 rcg:

@@ -6,15 +6,12 @@ env: {}
 mapping:
   start_distance: {easy: 1.0, hard: 16.0}   # cells along the corridor to the goal
 performance: return           # 1 on reaching the goal, else 0
-initial_performance: 0.0      # measured, exact: the zero action never reaches the goal
-                              # (python scripts/initial_performance.py)
+initial_performance: 0.0      # measured (docs/design.md, "Starting performances")
 target_performance: 0.5       # half of the optimal performance
 eval:
   episodes: 30                # starts uniform over the free space
   metric: success
-  deterministic: false        # the policy's own stochastic actions, the rule of every domain
-                              # (scripts/eval_modes.py, Uniform seed 100 at 1.2M: greedy 0.840
-                              # sd 0.025, stochastic 0.833 sd 0.021; docs/design.md, "Evaluation")
+  deterministic: false        # the policy's own stochastic actions (docs/design.md, "Evaluation")
   threshold: 0.8                # sample efficiency: env steps to first reach this
 workers: 8
 friction:
@@ -25,11 +22,10 @@ calibration:                  # Uniform's long runs that set budgets.quick (conf
   eval_every: 50000
 budgets:                      # total env steps per run, by budget (conf/budget/)
   smoke: 4096
-  quick: 2700000              # the calibration rule (docs/design.md, "Budgets"): Uniform's mean
-                                # (seeds 100-102, 3M each) first reaches 90% of its final 1.000
-                                # at 1,331,200 steps: analysis/calibrate_budget.py
+  quick: 2700000              # env steps: the calibration rule (docs/design.md, "Budgets";
+                                # results/calibration/budgets.txt)
   long: 5000000
 ppo: {}                       # overrides of conf/ppo/ppo.yaml for this domain
 rcg:
   episode_length: 300          # the cap: iterations are sized as if every episode ran to it
-  walk_action_repeat: 3         # env steps per random decision of a walk: walks average 1.09 cells (0.40 at 1): scripts/rcg_walks.py
+  walk_action_repeat: 3         # env steps per random decision of a walk (docs/design.md, "Reverse curriculum")

@@ -6,29 +6,24 @@ env: {}                       # keyword overrides for envs.make (e.g. layout: [.
 mapping:                      # curriculum.mapping: easy at c = 0, hard at c = 1
   start_distance: {easy: 1.0, hard: 14.0}   # path distance to the treasure
 performance: clipped_return   # the return clipped below at 0
-initial_performance: 0.0      # measured, exact: held in its cell, -1 for 50 steps, clipped to 0
-                              # (python scripts/initial_performance.py)
+initial_performance: 0.0      # measured (docs/design.md, "Starting performances")
 target_performance: 151.0     # smallest return of a successful episode (200 - 49)
 eval:
   episodes: 50                # from S, with the policy's own stochastic actions
   metric: success             # the paper tables the probability of solving the maze
-  deterministic: false        # greedy from S is one deterministic episode, a 0/1 per run:
-                              # Uniform, seed 1, at 1M scores 0 greedy and 0.87 sd 0.04
-                              # stochastic (scripts/eval_modes.py, 5 evaluation seeds)
+  deterministic: false        # the policy's own stochastic actions (docs/design.md, "Evaluation")
   threshold: 0.8                # sample efficiency: env steps to first reach this
 workers: 4                    # the paper's grid world used 4 workers
 friction:
   min_interval: 20            # episodes; chosen (the paper gives none)
 calibration:                  # Uniform's long runs that set budgets.quick (conf/experiment/calibrate_budget.yaml)
   steps: 500000                 # the first length tested (then 1M, then the cap)
-  cap: 4000000                  # trained to (seeds 100-105: at 2M, 1 of seeds 100-102 had learned)
+  cap: 4000000                  # env steps each calibration run trains (seeds 100-105)
   eval_every: 10000
 budgets:                      # total env steps per run, by budget (conf/budget/)
   smoke: 2048
-  quick: 1000000               # the calibration rule (docs/design.md, "Budgets"): Uniform, seeds
-                                # 100-102, 1M steps each on earlier code, never succeeds from S:
-                                # the cap. On today's code to 2M, only seed 100 learns (1.85M);
-                                # no plateau: the next calibration sets it
+  quick: 1000000               # the earlier calibration's cap, until the 4M one sets it
+                                # (docs/design.md, "Budgets"; results/calibration/budgets.txt)
   long: 1000000
 ppo: {}                       # overrides of conf/ppo/ppo.yaml for this domain
 rcg:

@@ -11,18 +11,13 @@ mapping:
   ball_y: {easy: [-0.2, 0.2], hard: [-0.8, 0.8]}    # share of the half-width: middle -> sidelines
   offense_on_ball: {easy: 1, hard: 0, at: 0.2}      # the attacker starts on the ball while c <= 0.2
 performance: success          # 1 for a goal, else 0
-initial_performance: 0.0      # measured, exact: the attacker held: no kick, no goal
-                              # (python scripts/initial_performance.py)
+initial_performance: 0.0      # measured (docs/design.md, "Starting performances")
 target_performance: 0.5
 eval:
   episodes: 100
   metric: goal
-  deterministic: false        # greedy is unstable here. Measured: friction, seed 1234, 150k
-                              # steps, evaluated every 15k both ways on identical training
-                              # (eval never touches training's random stream): greedy 0.44,
-                              # 0.00, 0.36 at 121k, 136k, 150k; stochastic 0.09, 0.06, 0.11.
-                              # python train.py domain=hfo progression=friction seed=1234
-                              #   total_steps=150000 eval_every=15000 domain.eval.deterministic=<b>
+  deterministic: false        # the policy's own stochastic actions; greedy is unstable here
+                              # (docs/design.md, "Evaluation")
   threshold: 0.5                # sample efficiency: env steps to first reach this
 workers: 1                    # the paper ran HFO without multiprocessing
 friction:
@@ -33,9 +28,7 @@ calibration:                  # Uniform's long runs that set budgets.quick (conf
   eval_every: 20000
 budgets:
   smoke: 1024
-  quick: 1000000              # the calibration rule (docs/design.md, "Budgets"): Uniform's mean
-                                # (seeds 100-102, 1M each) first reaches 90% of its final 0.542
-                                # at 525,824 steps; twice that is past the calibration's 1M,
-                                # the cap: analysis/calibrate_budget.py
+  quick: 1000000              # env steps: the calibration rule (docs/design.md, "Budgets";
+                                # results/calibration/budgets.txt)
   long: 3000000
 ppo: {}

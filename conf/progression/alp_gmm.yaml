@@ -5,11 +5,8 @@
 name: alp_gmm
 label: alp_gmm
 title: ALP-GMM
-shared: true          # one teacher fed by every worker's episodes (needs vec_env: dummy);
-                      # false: one per worker. The tables' choice, measured on the point
-                      # maze, seeds 100-102 (conf/experiment/teacher_variant.yaml): area
-                      # under the curve 0.919 +- 0.053 shared, 0.605 +- 1.014 per worker
-                      # (python scripts/compare_groups.py calibration/point_maze/alp_gmm_*)
+shared: true          # one teacher fed by every worker's episodes (vec_env: dummy); false:
+                      # one per worker. The choice: docs/design.md, "Teachers"
 fit_every: 250        # episodes between two GMM fits, on the last fit_every (c, ALP) pairs
 bootstrap: 250        # uniform episodes before the first fit (the original: fit_every)
 k_max: 10             # components tried: 2 .. k_max, the lowest AIC kept (the original's 2-10)

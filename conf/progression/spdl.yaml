@@ -7,10 +7,7 @@ name: spdl
 label: spdl
 title: SPDL
 shared: false         # one teacher per worker; true: one fed by every worker's episodes
-                      # (needs vec_env: dummy). The tables' choice, measured on the point
-                      # maze, seeds 100-102 (conf/experiment/teacher_variant.yaml): area
-                      # under the curve 0.755 +- 0.185 per worker, 0.592 +- 1.275 shared
-                      # (python scripts/compare_groups.py calibration/point_maze/spdl_*)
+                      # (vec_env: dummy). The choice: docs/design.md, "Teachers"
 update_every: 40      # episodes between two updates of the distribution
 kl_bound: 0.05        # the KL trust region between successive distributions
 zeta: 1.45            # alpha = zeta x mean performance / KL(p || target) once active
