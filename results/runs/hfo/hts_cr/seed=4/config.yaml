@@ -41,11 +41,12 @@ domain:
     min_interval: 20
   calibration:
     steps: 1000000
+    cap: 1000000
     eval_every: 20000
   budgets:
     smoke: 1024
     quick: 1000000
-    paper: 3000000
+    long: 3000000
   ppo: {}
 progression:
   name: none
@@ -64,13 +65,16 @@ baseline:
   budget_multiplier: 10
   source_fraction: 0.0125
   target_fraction: 0.045
+  final_phases: scored
+  score_scale: 1
 noise:
   kind: none
 budget:
   name: quick
+  folder_suffix: ''
   eval_every: null
   evals: 20
-algo:
+ppo:
   learning_rate: 0.00025
   n_steps: 256
   batch_size: 256
@@ -87,6 +91,7 @@ algo:
   activation: tanh
   features_extractor: null
   normalize_reward: true
+schema: 2
 seed: 4
 workers: 1
 vec_env: dummy

@@ -1,0 +1,103 @@
+domain:
+  name: hfo
+  table:
+    label: 2v2 HFO
+    unit: '%'
+    order: 5
+  bench:
+    steps: 30000
+    target: 20000
+  env:
+    backend: builtin
+  mapping:
+    ball_x:
+      easy:
+      - 0.6
+      - 0.8
+      hard:
+      - 0.0
+      - 0.2
+    ball_y:
+      easy:
+      - -0.2
+      - 0.2
+      hard:
+      - -0.8
+      - 0.8
+    offense_on_ball:
+      easy: 1
+      hard: 0
+      at: 0.2
+  performance: success
+  initial_performance: 0.0
+  target_performance: 0.5
+  eval:
+    episodes: 100
+    metric: goal
+    deterministic: false
+    threshold: 0.5
+  workers: 1
+  friction:
+    min_interval: 20
+  calibration:
+    steps: 1000000
+    cap: 1000000
+    eval_every: 20000
+  budgets:
+    smoke: 1024
+    quick: 1000000
+    long: 3000000
+  ppo: {}
+progression:
+  name: schedule
+  label: schedule
+  complexities:
+  - 0.75
+  - 0.25
+  - 0.0
+  - 1.0
+  starts:
+  - 0
+  - 151515
+  - 303030
+  - 454545
+baseline:
+  name: none
+noise:
+  kind: none
+budget:
+  name: quick
+  folder_suffix: ''
+  eval_every: null
+  evals: 20
+ppo:
+  learning_rate: 0.00025
+  n_steps: 256
+  batch_size: 256
+  n_epochs: 4
+  gamma: 0.99
+  gae_lambda: 0.95
+  clip_range: 0.2
+  ent_coef: 0.01
+  vf_coef: 0.5
+  max_grad_norm: 0.5
+  net_arch:
+  - 64
+  - 64
+  activation: tanh
+  features_extractor: null
+  normalize_reward: true
+schema: 2
+seed: 4
+workers: 1
+vec_env: dummy
+total_steps: 1000000
+eval_every: 50000
+eval_episodes: 100
+checkpoint_every: null
+eval_from: 0
+progress_bar: false
+torch_threads: 1
+replace: true
+method: hts_cr
+out_dir: outputs/hfo/hts_cr/seed=4
