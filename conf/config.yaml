@@ -22,6 +22,8 @@ eval_from: null                 # the first evaluation's step (null: step 0); HT
                                 # evaluate once, at their end
 progress_bar: true
 torch_threads: 1                # small MLPs: one thread per run is faster, and runs side by side scale
+torch_mkldnn: true              # oneDNN's CPU kernels (false: ATen's own, which predator-prey's CNN
+                                # then computes alike wherever the MLPs do; docs/design.md, "Platform")
 replace: false                  # a run folder holding another config: stop (false), or move it
                                 # aside to <folder>.replaced-<time> and train afresh (true)
 # the run's folder name, derived from what it trains (a named method's is its name; a

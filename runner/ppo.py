@@ -241,6 +241,7 @@ class Run:
         cfg = self.cfg
         total = int(cfg.total_steps)
         torch.set_num_threads(int(cfg.torch_threads))
+        torch.backends.mkldnn.enabled = bool(cfg.get("torch_mkldnn", True))
         resumed = checkpoint.load(self.out)
         self.venv = build_venv(cfg, self.plugin.factories() if self.plugin
                                else worker_factories(cfg, self.setup),

@@ -104,7 +104,8 @@ def test_a_training_key_is_identity(compose_cfg, override, key):
 @pytest.mark.parametrize("overrides", [
     ["domain.eval.threshold=0.5"], ["domain.table.label=Maze"], ["progression.title=F"],
     ["domain.calibration.steps=5"], ["domain.bench.target=1"], ["out_dir=elsewhere/run"],
-    ["progress_bar=true", "torch_threads=2", "checkpoint_every=4096", "replace=true"],
+    ["progress_bar=true", "torch_threads=2", "torch_mkldnn=false", "checkpoint_every=4096",
+     "replace=true"],
     ["method=target", "domain.friction.min_interval=3"],  # friction's key: not target's
     ["method=target", "domain.rcg.episode_length=3"],     # RCG's key: not target's
 ])

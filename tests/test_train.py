@@ -340,3 +340,18 @@ def test_a_maze_run_starts_without_the_mujoco_stacks_notices(tmp_path):
     r = _cli("domain=point_maze", "budget=smoke", f"out_dir={tmp_path}/run")
     assert r.returncode == 0, r.stderr[-2000:]
     assert "Adroit" not in r.stderr and "[absl]" not in r.stderr + r.stdout
+
+
+def test_torch_mkldnn_false_trains_without_onednn(compose_cfg, tmp_path):
+    """``torch_mkldnn=false`` turns oneDNN off for the run (predator-prey's CNN then
+    computes with ATen's kernels, docs/design.md, "Platform")."""
+    import torch
+
+    from runner.run import run
+    before = torch.backends.mkldnn.enabled
+    try:
+        run(compose_cfg("budget=smoke", "torch_mkldnn=false"), tmp_path / "r", quiet=True)
+        assert torch.backends.mkldnn.enabled is False
+        assert "torch_mkldnn: false" in (tmp_path / "r" / "config.yaml").read_text()
+    finally:
+        torch.backends.mkldnn.enabled = before
