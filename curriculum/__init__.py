@@ -16,6 +16,7 @@ from curriculum.progression import (FORMULATIONS, Constant, Exponential, Frictio
                                     Progression, Schedule, Uniform, make_progression,
                                     register)
 from curriculum.teachers import ALPGMM, SPDL, SharedTeacher, Teacher  # registers alp_gmm, spdl
+from curriculum.plr import PLR  # registers plr (after the teachers it builds on)
 
 from curriculum.vector import env_fns, worker_progressions, worker_seeds
 
@@ -30,7 +31,7 @@ def __getattr__(name: str):
 
 
 __all__ = [
-    "ALPGMM", "SPDL", "Constant", "CurriculumWrapper", "Episode", "Exponential",
+    "ALPGMM", "PLR", "SPDL", "Constant", "CurriculumWrapper", "Episode", "Exponential",
     "FORMULATIONS", "Friction", "Interpolate", "Linear", "Mapping", "NOISE_KINDS", "Noise",
     "PERFORMANCE", "Progression", "Schedule", "SharedTeacher", "Switch", "TaskSource",
     "Teacher", "Uniform", "area_above_diagonal", "default_ratio", "env_fns",

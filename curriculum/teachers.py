@@ -240,6 +240,10 @@ class SharedTeacher(_HandsOut):
     def summary(self) -> dict:
         return self.teacher.summary()
 
+    def record(self, level: float, score: float) -> None:
+        """A score for the shared teacher (PLR's, ``curriculum.plr``)."""
+        self.teacher.record(level, score)
+
     def state_dict(self) -> dict:
         return {"teacher": self.teacher.state_dict(), "pending": self._pending}
 
