@@ -117,6 +117,11 @@ class CurriculumWrapper(gym.Wrapper):
         """The progression's ``summary()`` (a teacher's state), for the run's log."""
         return self.progression.summary()
 
+    def call_progression(self, method: str, *args):
+        """``progression.<method>(*args)``: how a vec env reaches a worker's progression
+        (``venv.env_method("call_progression", "record", level, score)``, PLR's scores)."""
+        return getattr(self.progression, method)(*args)
+
     def call_task_source(self, method: str, *args):
         """``task_source.<method>(*args)``: how a vec env reaches a worker's source
         (``venv.env_method("call_task_source", "set_starts", starts)``)."""

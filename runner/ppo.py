@@ -27,6 +27,7 @@ from runner.checkpoint import CheckpointError  # noqa: F401 - raised by Run.trai
 from runner.config import Setup, validate
 from runner.evaluation import Evaluations, Evaluator
 from runner.io import CsvLog
+from runner.scoring import EpisodeScorer
 
 CURRICULUM_FIELDS = ["step", "worker", "episode", "worker_step", "complexity",
                      "mapped_complexity", "performance", "return", "length"]
@@ -157,6 +158,10 @@ class Run:
         self.teacher_log = (CsvLog(self.out / "teacher.csv", ["step", "worker", *summary])
                             if summary and plugin is None else None)
         self.shared_teacher = bool(cfg.progression.get("shared"))
+        # a progression that learns from each episode's score (PLR): its scorer
+        learner = getattr(self.setup.progressions[0], "teacher", self.setup.progressions[0])
+        self.scorer = (EpisodeScorer(int(cfg.workers), learner.score)
+                       if plugin is None and hasattr(learner, "record") else None)
         self.evals = Evaluations(Evaluator(cfg, self.setup.seeds["eval"]),
                                  CsvLog(self.out / "eval.csv", None),
                                  self.setup.eval_every, int(cfg.eval_from or 0))
@@ -172,7 +177,8 @@ class Run:
             "rows": {"curriculum": self.curriculum_log.rows, "eval": self.evals.log.rows,
                      "teacher": self.teacher_log.rows if self.teacher_log else None},
             "next_eval": self.evals.next, "last_eval": self.evals.last,
-            "plugin": self.plugin.state_dict() if self.plugin else None})
+            "plugin": self.plugin.state_dict() if self.plugin else None,
+            "scorer": self.scorer.state_dict() if self.scorer else None})
 
     def _resume(self, model, state: dict) -> None:
         """Logs, schedule and plugin as the checkpoint left them; the workers, PPO's
@@ -181,6 +187,8 @@ class Run:
         if self.teacher_log is not None:
             self.teacher_log.open(keep_rows=state["rows"].get("teacher") or 0)
         self.evals.resume(state)
+        if self.scorer is not None:
+            self.scorer.load_state_dict(state["scorer"])
         if self.plugin:
             self.plugin.load_state_dict(state["plugin"])
             self.plugin.open_logs(keep_rows=state["plugin"]["log_rows"])
@@ -197,6 +205,8 @@ class Run:
     # -- the callback's hooks ---------------------------------------------------------
     def on_episode(self, step: int, worker: int, rec: dict) -> None:
         self.rows.append(episode_row(step, worker, rec))
+        if self.scorer is not None:
+            self.scorer.finished(worker, rec["complexity"])
         if self.plugin:
             self.plugin.on_episode(worker, rec)
 
@@ -211,6 +221,12 @@ class Run:
     def after_rollout(self, model) -> None:
         self.curriculum_log.append(self.rows)
         self.rows = []
+        if self.scorer is not None:  # each finished episode's score, before PPO's update
+            buffer = model.rollout_buffer
+            for worker, level, score in self.scorer.rollout(buffer.advantages,
+                                                            buffer.episode_starts):
+                self.venv.env_method("call_progression", "record", level, score,
+                                     indices=[worker])
         if self.teacher_log is not None:
             # a shared teacher is one state, logged once (worker "shared")
             shared = self.shared_teacher

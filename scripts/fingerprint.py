@@ -27,6 +27,7 @@ MATRIX = [
     ("gridworld", "method=friction_sampling noise=random"),
     ("point_maze", "method=exponential workers=1"),
     ("gridworld", "method=hts_cr"),
+    *[("gridworld", f"method={t}") for t in ("alp_gmm", "spdl", "plr")],   # the teachers
 ]
 # runs of their own length: predator-prey's CNN long enough for runs on two machines whose
 # kernels differ (scripts/kernel_check.py) to part (100k steps: two evaluations past the

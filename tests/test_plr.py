@@ -113,3 +113,31 @@ def test_bad_arguments_name_themselves(kwargs, name):
 def test_it_is_a_registered_progression():
     t = make_progression("plr", seed=0)
     assert isinstance(t, PLR) and 0.0 <= t.complexity(0) <= 1.0
+
+
+def test_a_cut_episode_is_scored_once_with_its_parts_merged_by_steps():
+    from runner.scoring import EpisodeScorer
+    s = EpisodeScorer(1, "positive_value_loss")
+    starts = np.array([[1], [0], [0], [1]])           # an episode of 3 steps, then one begins
+    s.finished(0, 0.3)
+    assert s.rollout(np.array([[1.0], [-1.0], [2.0], [4.0]]), starts) == [(0, 0.3, 1.0)]
+    s.finished(0, 0.7)                                 # the second ends in the next rollout
+    out = s.rollout(np.array([[2.0], [-3.0]]), np.array([[0], [1]]))
+    assert out == [(0, 0.7, 3.0)]                      # (4 + 2) / 2 steps: merged, once
+    l1 = EpisodeScorer(1, "l1_value_loss")
+    l1.finished(0, 0.5)
+    assert l1.rollout(np.array([[1.0], [-3.0], [0.0]]), np.array([[1], [0], [1]])) == [
+        (0, 0.5, 2.0)]
+
+
+def test_a_plr_run_scores_its_episodes_and_logs_its_buffer(compose_cfg, tmp_path):
+    import pandas as pd
+
+    from runner.run import run
+    cfg = compose_cfg("domain=gridworld", "method=plr", "budget=smoke", "total_steps=8192",
+                      "progression.min_fill=5", "progression.buffer_size=20")
+    run(cfg, tmp_path / "r", quiet=True)
+    log = pd.read_csv(tmp_path / "r" / "teacher.csv")
+    assert log.levels.iloc[-1] > 5 and log.replayed_share.iloc[-1] > 0
+    cur = pd.read_csv(tmp_path / "r" / "curriculum.csv")
+    assert cur.complexity.duplicated().any()            # replayed levels recur

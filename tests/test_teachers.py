@@ -56,7 +56,7 @@ def test_spdl_stays_at_least_as_wide_as_its_target():
         SPDL(min_std=0.5)
 
 
-@pytest.mark.parametrize("name", ["alp_gmm", "spdl"])
+@pytest.mark.parametrize("name", ["alp_gmm", "spdl", "plr"])
 def test_draws_stay_in_the_unit_interval_and_state_round_trips(name):
     perf = lambda c, k: float(np.sin(7 * c + k / 300) > 0)  # noqa: E731
     a = make_progression(name, seed=4)
@@ -94,7 +94,7 @@ def test_beta_kl_is_zero_on_itself_and_positive_elsewhere():
     assert beta_kl(1.0, 10.0, 50.0, 1.0) > beta_kl(1.0, 10.0, 2.0, 2.0) > 0
 
 
-@pytest.mark.parametrize("name", ["alp_gmm", "spdl"])
+@pytest.mark.parametrize("name", ["alp_gmm", "spdl", "plr"])
 def test_the_yaml_holds_the_librarys_defaults(name):
     cfg = OmegaConf.to_container(OmegaConf.load(REPO / f"conf/progression/{name}.yaml"))
     params = {k: p.default for k, p in inspect.signature(PROGRESSIONS[name]).parameters.items()
@@ -104,7 +104,7 @@ def test_the_yaml_holds_the_librarys_defaults(name):
 
 
 @pytest.mark.parametrize("domain", DOMAINS)
-@pytest.mark.parametrize("name", ["alp_gmm", "spdl"])
+@pytest.mark.parametrize("name", ["alp_gmm", "spdl", "plr"])
 def test_each_teacher_trains_a_smoke_run_on_every_domain(compose_cfg, tmp_path, name, domain):
     cfg = compose_cfg(f"domain={domain}", f"method={name}", "budget=smoke")
     assert run(cfg, tmp_path / "r", quiet=True) >= 0

@@ -1,0 +1,4 @@
+# @package _global_
+defaults:
+  - override /progression: plr
+  - override /baseline: none
