@@ -18,20 +18,25 @@ CASES = {  # small budgets: a few rollouts on either side of the first checkpoin
     "gridworld": ["total_steps=20480", "checkpoint_every=4096", "eval_every=4096"],
     "point_maze": ["total_steps=24576", "checkpoint_every=6144", "eval_every=6144"],
 }
+# PLR's buffer, scores and in-flight episode scores are checkpointed too: a small buffer
+# that replays before the first checkpoint
+PLR = ["method=plr", "progression.buffer_size=30", "progression.min_fill=5"]
 
 
-def _cmd(out, domain):
-    return [sys.executable, "train.py", f"domain={domain}", "method=friction_sampling",
+def _cmd(out, domain, method=("method=friction_sampling",)):
+    return [sys.executable, "train.py", f"domain={domain}", *method,
             "budget=smoke", "seed=5", "progress_bar=false", f"out_dir={out}", *CASES[domain]]
 
 
-@pytest.mark.parametrize("domain", sorted(CASES))
-def test_a_killed_run_continues_exactly(tmp_path, domain):
+@pytest.mark.parametrize("domain, method", [
+    *[(d, ("method=friction_sampling",)) for d in sorted(CASES)], ("gridworld", tuple(PLR))],
+    ids=[*sorted(CASES), "gridworld-plr"])
+def test_a_killed_run_continues_exactly(tmp_path, domain, method):
     full, killed = tmp_path / "full", tmp_path / "killed"
-    r = subprocess.run(_cmd(full, domain), cwd=REPO, capture_output=True, text=True,
+    r = subprocess.run(_cmd(full, domain, method), cwd=REPO, capture_output=True, text=True,
                        timeout=600)
     assert r.returncode == 0, r.stderr[-2000:]
-    proc = subprocess.Popen(_cmd(killed, domain), cwd=REPO, stdout=subprocess.DEVNULL,
+    proc = subprocess.Popen(_cmd(killed, domain, method), cwd=REPO, stdout=subprocess.DEVNULL,
                             stderr=subprocess.DEVNULL)
     deadline = time.time() + 300
     while not (killed / "ckpt" / "latest").exists() and proc.poll() is None:
@@ -43,14 +48,15 @@ def test_a_killed_run_continues_exactly(tmp_path, domain):
     assert meta["status"] == "running"  # killed mid-run: nothing wrote its end
     # ... but the checkpoint timed the attempt up to it, and the resumed run adds its own
     assert meta["wall_seconds"] > 0 and meta["wall_whole"]
-    r = subprocess.run(_cmd(killed, domain), cwd=REPO, capture_output=True, text=True,
-                       timeout=600)
+    r = subprocess.run(_cmd(killed, domain, method), cwd=REPO, capture_output=True,
+                       text=True, timeout=600)
     assert r.returncode == 0, r.stderr[-2000:]
     resumed = json.loads((killed / "meta.json").read_text())
     assert resumed["attempts"] == 2 and resumed["wall_whole"]
     assert resumed["wall_seconds"] > meta["wall_seconds"]
-    for name in ("curriculum.csv", "eval.csv"):
-        assert (killed / name).read_bytes() == (full / name).read_bytes(), name
+    for name in ("curriculum.csv", "eval.csv", "teacher.csv"):
+        if (full / name).exists() or name != "teacher.csv":
+            assert (killed / name).read_bytes() == (full / name).read_bytes(), name
 
 
 def _damage_truncate(name):
