@@ -1,6 +1,6 @@
 """One run's curriculum: each worker's complexity over env steps, the performance it
 fed the progression, and the evaluation on the target task beneath. A teacher's run
-(ALP-GMM, SPDL: a ``teacher.csv`` beside ``curriculum.csv``) adds, per worker, a heat
+(ALP-GMM, SPDL, PLR: a ``teacher.csv`` beside ``curriculum.csv``) adds, per worker, a heat
 map of the complexities it drew against env steps: its sampling distribution over time.
 
     python -m analysis.plot_run RUN_DIR [--out FILE.png] [--window 50]

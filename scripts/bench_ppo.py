@@ -6,6 +6,11 @@ and their ratio (target: the wrapper costs at most 3%). Both run the PPO the run
 progression), so the episodes are the same and only the wrapper's own work differs.
 
     python scripts/bench_ppo.py [--steps 20480] [--repeats 3]
+
+Then each teacher's overhead per step: whole runs (``runner.run.run``, the runner's own
+training with its logs and, for PLR, its episode scoring) of Uniform, ALP-GMM, SPDL and
+PLR on the grid world, alternated, each evaluated once at its end; their median steps/s
+and the ratio to Uniform's (the same draws' cost without a teacher).
 """
 
 from __future__ import annotations
@@ -13,7 +18,9 @@ from __future__ import annotations
 import argparse
 import functools
 import statistics
+import tempfile
 import time
+from pathlib import Path
 
 import torch
 from stable_baselines3 import PPO
@@ -60,6 +67,32 @@ def main(argv=None):
             runs["wrapped"].append(rate(cfg, worker_factories(cfg), args.steps))
         b, w = (statistics.median(runs[k]) for k in ("bare", "wrapped"))
         print(f"{domain:<14}{b:>14,.0f}{w:>17,.0f}{w / b:>8.3f}")
+    teachers(args.steps, args.repeats)
+
+
+TEACHERS = ("uniform", "alp_gmm", "spdl", "plr")
+
+
+def teachers(steps: int, repeats: int, domain: str = "gridworld") -> dict:
+    """Median steps/s of whole runs per teacher, and the ratio to Uniform's."""
+    from runner.run import run
+    runs = {m: [] for m in TEACHERS}
+    with tempfile.TemporaryDirectory() as tmp:
+        run(compose(f"domain={domain}", "method=uniform", "budget=smoke", "progress_bar=false"),
+            Path(tmp) / "warm-up", quiet=True)   # imports and first-call costs, untimed
+        for k in range(repeats):
+            for m in TEACHERS:
+                cfg = compose(f"domain={domain}", f"method={m}", "budget=smoke",
+                              f"total_steps={steps}", f"eval_from={steps}",
+                              f"eval_every={steps}", "progress_bar=false")
+                t0 = time.perf_counter()
+                run(cfg, Path(tmp) / f"{m}_{k}", quiet=True)
+                runs[m].append(steps / (time.perf_counter() - t0))
+    rates = {m: statistics.median(v) for m, v in runs.items()}
+    print(f"{'teacher':<14}{'steps/s':>14}{'vs uniform':>17}   ({domain}, whole runs)")
+    for m, r in rates.items():
+        print(f"{m:<14}{r:>14,.0f}{r / rates['uniform']:>17.3f}")
+    return rates
 
 
 if __name__ == "__main__":
