@@ -17,7 +17,10 @@ continuous space has none, hence the fixed ``replay_prob``.
 Scores arrive through :meth:`PLR.record`, once per finished episode with the ``c`` it
 was played at: a replayed level's score replaces its old one (the paper's alpha = 1); a
 new level joins the buffer, and once the buffer is full it takes the place of the
-lowest-scoring level when its score is higher (else it is dropped). Which score (the
+lowest-scoring level when its score is higher (else it is dropped). Robust PLR
+(``robust=True``, Jiang et al., "Replay-Guided Adversarial Environment Design", 2021)
+trains PPO on replayed levels only: new levels are played to be scored, not trained on
+(the runner's ``MaskedRolloutBuffer``). Which score (the
 positive value loss, the mean absolute advantage) is the runner's to compute from the
 episode's advantages; ``update(performance)``, the progression interface's per-episode
 call, only counts the episode.
@@ -48,7 +51,8 @@ class PLR(Teacher):
 
     def __init__(self, buffer_size: int = 1000, replay_prob: float = 0.5,
                  min_fill: int = 500, temperature: float = 0.1, staleness: float = 0.5,
-                 score: str = "positive_value_loss", initial_performance: float = 0.0,
+                 score: str = "positive_value_loss", robust: bool = False,
+                 initial_performance: float = 0.0,
                  target_performance: float = 1.0, seed=None):
         super().__init__(initial_performance, target_performance, seed)
         for name, v, lo in (("buffer_size", buffer_size, 1), ("min_fill", min_fill, 1)):
@@ -63,6 +67,10 @@ class PLR(Teacher):
         self.replay_prob, self.staleness = float(replay_prob), float(staleness)
         self.temperature = positive("temperature", temperature)
         self.score = one_of("score", score, SCORES)
+        if not isinstance(robust, bool):
+            raise ValueError(f"robust must be true or false, got {robust!r}")
+        self.robust = robust            # PPO trains on replayed levels only (the runner's)
+        self.last_replayed = False      # whether the last level handed out was a replay
         self.levels = np.empty(0)       # the buffer's levels (c), scores and the draw count
         self.scores = np.empty(0)       # at which each was last sampled
         self.last_sampled = np.empty(0, dtype=np.int64)
@@ -92,7 +100,9 @@ class PLR(Teacher):
             i = int(self._rng.choice(len(self.levels), p=self.replay_weights()))
             self.last_sampled[i] = self.draws     # its staleness starts again
             self._window[1] += 1
+            self.last_replayed = True
             return float(self.levels[i])
+        self.last_replayed = False
         return float(self._rng.uniform(0.0, 1.0))
 
     def _observe(self, c: float, p: float) -> None:
@@ -134,7 +144,8 @@ class PLR(Teacher):
     def state_dict(self) -> dict:
         return {**self._base_state(), "levels": self.levels.copy(), "scores": self.scores.copy(),
                 "last_sampled": self.last_sampled.copy(), "draws": self.draws,
-                "episodes": self.episodes, "window": list(self._window)}
+                "episodes": self.episodes, "window": list(self._window),
+                "last_replayed": self.last_replayed}
 
     def load_state_dict(self, state: dict) -> None:
         self._load_base(state)
@@ -143,3 +154,4 @@ class PLR(Teacher):
         self.last_sampled = np.array(state["last_sampled"], dtype=np.int64)
         self.draws, self.episodes = int(state["draws"]), int(state["episodes"])
         self._window = list(state["window"])
+        self.last_replayed = bool(state["last_replayed"])

@@ -42,7 +42,16 @@ class _HandsOut(Progression):
     def complexity(self, t: int = 0) -> float:
         self._check_t(t)
         self._pending = self._teacher().draw()
+        replayed = getattr(self._teacher(), "last_replayed", None)   # PLR's, per draw
+        if replayed is not None:
+            self.__dict__.setdefault("_draws", []).append(bool(replayed))
         return self._pending
+
+    def take_draws(self) -> list[bool]:
+        """Whether each level handed out since the last call was a replay (PLR), in
+        order; the list is emptied."""
+        draws, self._draws = self.__dict__.get("_draws", []), []
+        return draws
 
     def update(self, performance: float) -> None:
         if self._pending is None:

@@ -162,6 +162,7 @@ class Run:
         learner = getattr(self.setup.progressions[0], "teacher", self.setup.progressions[0])
         self.scorer = (EpisodeScorer(int(cfg.workers), learner.score)
                        if plugin is None and hasattr(learner, "record") else None)
+        self.robust = self.scorer is not None and bool(getattr(learner, "robust", False))
         self.evals = Evaluations(Evaluator(cfg, self.setup.seeds["eval"]),
                                  CsvLog(self.out / "eval.csv", None),
                                  self.setup.eval_every, int(cfg.eval_from or 0))
@@ -222,11 +223,17 @@ class Run:
         self.curriculum_log.append(self.rows)
         self.rows = []
         if self.scorer is not None:  # each finished episode's score, before PPO's update
+            if self.robust:          # which levels were replays: the steps PPO trains on
+                draws = self.venv.env_method("call_progression", "take_draws")
+                for worker, replays in enumerate(draws):
+                    self.scorer.drawn(worker, replays)
             buffer = model.rollout_buffer
-            for worker, level, score in self.scorer.rollout(buffer.advantages,
-                                                            buffer.episode_starts):
+            scores, keep = self.scorer.rollout(buffer.advantages, buffer.episode_starts)
+            for worker, level, score in scores:
                 self.venv.env_method("call_progression", "record", level, score,
                                      indices=[worker])
+            if self.robust:
+                buffer.keep = keep
         if self.teacher_log is not None:
             # a shared teacher is one state, logged once (worker "shared")
             shared = self.shared_teacher
@@ -245,6 +252,13 @@ class Run:
         self.bar.set_postfix(eval=f"{row['metric']:.3g}", refresh=False)
 
     # -- the run ----------------------------------------------------------------------
+    def _algorithm(self, ppo):
+        """SB3's PPO, or robust PLR's (``runner.robust.RobustPPO``)."""
+        if not self.robust:
+            return ppo
+        from runner.robust import RobustPPO
+        return RobustPPO
+
     def train(self) -> float:
         import torch
         from stable_baselines3 import PPO
@@ -271,12 +285,18 @@ class Run:
             path, state = resumed
             print(f"{self.out}: resuming from step {int(state['num_timesteps']):,}",
                   file=sys.stderr)
-            model = PPO.load(path / "model.zip", env=self.venv, device="cpu")
+            model = self._algorithm(PPO).load(path / "model.zip", env=self.venv, device="cpu")
             self._resume(model, state)
         else:
             set_random_seed(self.setup.seeds["torch"])
-            model = PPO("MlpPolicy", self.venv, device="cpu", verbose=0,
-                        **ppo_kwargs(self.setup.ppo))
+            extra = {}
+            if self.robust:
+                from runner.robust import MaskedRolloutBuffer
+                extra["rollout_buffer_class"] = MaskedRolloutBuffer
+                # the levels the workers' construction drew are never played (PPO resets)
+                self.venv.env_method("call_progression", "take_draws")
+            model = self._algorithm(PPO)("MlpPolicy", self.venv, device="cpu", verbose=0,
+                                         **ppo_kwargs(self.setup.ppo), **extra)
             self._start()
         model.set_logger(logger)
         self.bar = tqdm(total=total, initial=model.num_timesteps, unit="step",

@@ -120,13 +120,13 @@ def test_a_cut_episode_is_scored_once_with_its_parts_merged_by_steps():
     s = EpisodeScorer(1, "positive_value_loss")
     starts = np.array([[1], [0], [0], [1]])           # an episode of 3 steps, then one begins
     s.finished(0, 0.3)
-    assert s.rollout(np.array([[1.0], [-1.0], [2.0], [4.0]]), starts) == [(0, 0.3, 1.0)]
+    assert s.rollout(np.array([[1.0], [-1.0], [2.0], [4.0]]), starts)[0] == [(0, 0.3, 1.0)]
     s.finished(0, 0.7)                                 # the second ends in the next rollout
-    out = s.rollout(np.array([[2.0], [-3.0]]), np.array([[0], [1]]))
+    out, _ = s.rollout(np.array([[2.0], [-3.0]]), np.array([[0], [1]]))
     assert out == [(0, 0.7, 3.0)]                      # (4 + 2) / 2 steps: merged, once
     l1 = EpisodeScorer(1, "l1_value_loss")
     l1.finished(0, 0.5)
-    assert l1.rollout(np.array([[1.0], [-3.0], [0.0]]), np.array([[1], [0], [1]])) == [
+    assert l1.rollout(np.array([[1.0], [-3.0], [0.0]]), np.array([[1], [0], [1]]))[0] == [
         (0, 0.5, 2.0)]
 
 
@@ -141,3 +141,58 @@ def test_a_plr_run_scores_its_episodes_and_logs_its_buffer(compose_cfg, tmp_path
     assert log.levels.iloc[-1] > 5 and log.replayed_share.iloc[-1] > 0
     cur = pd.read_csv(tmp_path / "r" / "curriculum.csv")
     assert cur.complexity.duplicated().any()            # replayed levels recur
+
+
+def test_robust_keeps_the_steps_of_replayed_episodes_across_rollouts():
+    from runner.scoring import EpisodeScorer
+    s = EpisodeScorer(2, "positive_value_loss")
+    s.drawn(0, [False, True])            # worker 0: a new level, then a replay
+    s.drawn(1, [True])
+    s.finished(0, 0.1)                   # worker 0's first episode ends at step 1
+    zeros = np.zeros((3, 2))
+    _, keep = s.rollout(zeros, np.array([[1, 1], [0, 0], [1, 0]]))
+    assert keep.tolist() == [[False, True], [False, True], [True, True]]
+    s.drawn(0, [False])                  # the next episode, begun in the next rollout
+    s.finished(0, 0.2)
+    _, keep = s.rollout(np.zeros((2, 2)), np.array([[0, 0], [1, 0]]))
+    assert keep.tolist() == [[True, True], [False, True]]
+
+
+def test_left_out_samples_change_no_gradient():
+    """Two buffers alike on the kept samples and different elsewhere train a PPO to the
+    same weights: the left-out samples reach no loss."""
+    import gymnasium as gym
+    import torch
+    from stable_baselines3 import PPO
+
+    from runner.robust import MaskedRolloutBuffer
+
+    def trained(garbage: float):
+        torch.manual_seed(0)
+        np.random.seed(0)
+        model = PPO("MlpPolicy", gym.make("CartPole-v1"), n_steps=32, batch_size=8,
+                    n_epochs=2, device="cpu", rollout_buffer_class=MaskedRolloutBuffer, seed=0)
+        model.learn(32)                   # fills the buffer (and updates once)
+        buf = model.rollout_buffer
+        rng = np.random.default_rng(1)
+        buf.generator_ready = False
+        buf.observations = rng.normal(size=(32, 1, 4)).astype(np.float32)
+        buf.actions = rng.integers(0, 2, (32, 1, 1)).astype(np.float32)
+        for name in ("values", "log_probs", "advantages", "returns"):
+            setattr(buf, name, rng.normal(size=(32, 1)).astype(np.float32))
+        keep = np.arange(32)[:, None] % 3 == 0
+        buf.observations[~keep[:, 0]] = garbage   # what the mask leaves out
+        buf.advantages[~keep] = garbage
+        buf.keep = keep
+        model.train()
+        return torch.cat([p.detach().flatten() for p in model.policy.parameters()])
+
+    assert torch.equal(trained(0.0), trained(50.0))
+
+
+def test_a_robust_plr_run_trains(compose_cfg, tmp_path):
+    from runner.run import run
+    cfg = compose_cfg("domain=gridworld", "method=plr", "budget=smoke", "total_steps=8192",
+                      "progression.min_fill=5", "progression.buffer_size=20",
+                      "progression.robust=true")
+    assert run(cfg, tmp_path / "r", quiet=True) >= 0

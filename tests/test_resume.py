@@ -18,9 +18,10 @@ CASES = {  # small budgets: a few rollouts on either side of the first checkpoin
     "gridworld": ["total_steps=20480", "checkpoint_every=4096", "eval_every=4096"],
     "point_maze": ["total_steps=24576", "checkpoint_every=6144", "eval_every=6144"],
 }
-# PLR's buffer, scores and in-flight episode scores are checkpointed too: a small buffer
-# that replays before the first checkpoint
-PLR = ["method=plr", "progression.buffer_size=30", "progression.min_fill=5"]
+# PLR's buffer, scores, in-flight episode scores and (robust) replay marks are checkpointed
+# too: a small buffer that replays before the first checkpoint
+PLR = ["method=plr", "progression.buffer_size=30", "progression.min_fill=5",
+       "progression.robust=true"]
 
 
 def _cmd(out, domain, method=("method=friction_sampling",)):

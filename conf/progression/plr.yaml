@@ -11,3 +11,4 @@ min_fill: 500         # levels scored before any replay
 temperature: 0.1      # beta of the rank weights (1 / rank)^(1 / beta)
 staleness: 0.5        # rho: the staleness term's share of the replay distribution
 score: positive_value_loss   # or l1_value_loss: the mean |advantage| over the episode
+robust: false        # robust PLR: PPO updates on replayed levels only (new ones are only scored)
