@@ -196,3 +196,12 @@ def test_a_robust_plr_run_trains(compose_cfg, tmp_path):
                       "progression.min_fill=5", "progression.buffer_size=20",
                       "progression.robust=true")
     assert run(cfg, tmp_path / "r", quiet=True) >= 0
+
+
+def test_each_domains_buffer_is_the_rule_on_uniforms_archived_runs():
+    """``conf/domain/*.yaml``'s ``plr`` blocks are what ``scripts/plr_buffer.py`` prints."""
+    import envs
+    from scripts.plr_buffer import buffer, fewest_episodes
+    for d in envs.BUILT_IN:
+        block = dict(envs.domain_config(d).plr)
+        assert block == buffer(fewest_episodes(d)), d

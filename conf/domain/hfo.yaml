@@ -32,3 +32,4 @@ budgets:
                                 # results/calibration/budgets.txt)
   long: 3000000
 ppo: {}
+plr: {buffer_size: 1000, min_fill: 500}   # PLR's buffer per worker, levels (scripts/plr_buffer.py)

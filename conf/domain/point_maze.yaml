@@ -29,3 +29,4 @@ ppo: {}                       # overrides of conf/ppo/ppo.yaml for this domain
 rcg:
   episode_length: 300          # the cap: iterations are sized as if every episode ran to it
   walk_action_repeat: 2         # env steps per random decision of a walk (docs/design.md, "Reverse curriculum")
+plr: {buffer_size: 85, min_fill: 42}   # PLR's buffer per worker, levels (scripts/plr_buffer.py)

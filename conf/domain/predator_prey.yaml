@@ -36,3 +36,4 @@ ppo:                          # overrides of conf/ppo/ppo.yaml, the same for eve
                               # (docs/design.md, "PPO", with the measurements behind them)
   gamma: 0.95                 # discount: a catch that kills costs less the later it comes
   features_extractor: {name: small_cnn, features_dim: 128}   # the 3 x 11 x 11 grid
+plr: {buffer_size: 192, min_fill: 96}   # PLR's buffer per worker, levels (scripts/plr_buffer.py)
