@@ -42,9 +42,8 @@ class _HandsOut(Progression):
     def complexity(self, t: int = 0) -> float:
         self._check_t(t)
         self._pending = self._teacher().draw()
-        replayed = getattr(self._teacher(), "last_replayed", None)   # PLR's, per draw
-        if replayed is not None:
-            self.__dict__.setdefault("_draws", []).append(bool(replayed))
+        if getattr(self._teacher(), "robust", False):   # robust PLR: was it a replay?
+            self.__dict__.setdefault("_draws", []).append(bool(self._teacher().last_replayed))
         return self._pending
 
     def take_draws(self) -> list[bool]:
