@@ -223,6 +223,7 @@ def test_every_registered_progression_builds_per_worker_from_plain_dicts():
         "friction": {"formulation": "sampling", "min_interval": 10, "ratio": None},
         "schedule": {"complexities": [0.5], "starts": [0]},
         "alp_gmm": {"fit_every": 250}, "spdl": {"update_every": 40},
+        "plr": {"buffer_size": 100, "min_fill": 10},
     }
     assert set(configs) == set(PROGRESSIONS)
     for name, cfg in configs.items():

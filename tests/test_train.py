@@ -186,7 +186,7 @@ def test_interrupted_run_resumes_without_gaps_or_duplicates(compose_cfg, tmp_pat
      "(a group is chosen without +: progression=friction)"),
     ("progression.name=cosine",
      "config error: progression.name='cosine' is invalid; allowed: ['alp_gmm', "
-     "'exponential', 'friction', 'linear', 'none', 'schedule', 'spdl', 'uniform']"),
+     "'exponential', 'friction', 'linear', 'none', 'plr', 'schedule', 'spdl', 'uniform']"),
 ])
 def test_bad_config_fails_with_one_clear_line(compose_cfg, override, message):
     cfg = compose_cfg(*override.split())
