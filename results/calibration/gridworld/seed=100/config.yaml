@@ -25,7 +25,7 @@ domain:
     min_interval: 20
   calibration:
     steps: 500000
-    cap: 2000000
+    cap: 4000000
     eval_every: 10000
   budgets:
     smoke: 2048
@@ -69,7 +69,7 @@ schema: 2
 seed: 100
 workers: 4
 vec_env: dummy
-total_steps: 2000000
+total_steps: 4000000
 eval_every: 10000
 eval_episodes: 50
 checkpoint_every: null
