@@ -29,9 +29,11 @@ from runner.io import write_atomic
 CHECKPOINT_VERSION = 2
 KEEP_CHECKPOINTS = 2      # the latest and the one before it (a damaged latest falls back)
 # PPO's rollout state between two calls of learn(), which SB3 keeps in private attributes
-# and has no public way to save: tests/test_resume.py checks that PPO still has them
-PPO_IN_FLIGHT = ("_last_obs", "_last_episode_starts", "_last_original_obs", "_episode_num",
-                 "ep_info_buffer", "ep_success_buffer")
+# and has no public way to save (state.pkl's key -> PPO's attribute): saved and restored
+# from this table alone, and tests/test_resume.py checks that PPO still has them
+PPO_IN_FLIGHT = {"last_obs": "_last_obs", "last_episode_starts": "_last_episode_starts",
+                 "last_original_obs": "_last_original_obs", "episode_num": "_episode_num",
+                 "ep_info_buffer": "ep_info_buffer", "ep_success_buffer": "ep_success_buffer"}
 
 
 class CheckpointError(ConfigError):
@@ -67,13 +69,8 @@ def save(out: Path, model, venv, extra: dict) -> None:
              # one process pickled together, so objects they share stay shared
              "snapshots": (pickle.dumps(_inner(venv).envs) if _in_process(venv)
                            else venv.env_method("snapshot")),
-             "last_obs": model._last_obs,
-             "last_episode_starts": model._last_episode_starts,
-             "last_original_obs": getattr(model, "_last_original_obs", None),
+             **{key: getattr(model, attr, None) for key, attr in PPO_IN_FLIGHT.items()},
              "normalize_returns": venv.returns if normalize else None,
-             "ep_info_buffer": model.ep_info_buffer,
-             "ep_success_buffer": model.ep_success_buffer,
-             "episode_num": model._episode_num,
              **extra,
              "torch_rng": torch.get_rng_state(), "numpy_rng": np.random.get_state(),
              "python_rng": random.getstate()}
@@ -128,15 +125,11 @@ def restore(model, venv, state: dict) -> None:
     else:
         for i, blob in enumerate(state["snapshots"]):
             venv.env_method("restore", blob, indices=[i])
-    model._last_obs = state["last_obs"]
-    model._last_episode_starts = state["last_episode_starts"]
-    if state["last_original_obs"] is not None:
-        model._last_original_obs = state["last_original_obs"]
+    for key, attr in PPO_IN_FLIGHT.items():
+        if state[key] is not None:   # _last_original_obs: only under VecNormalize
+            setattr(model, attr, state[key])
     if state["normalize_returns"] is not None:
         venv.returns = state["normalize_returns"]
-    model.ep_info_buffer = state["ep_info_buffer"]
-    model.ep_success_buffer = state["ep_success_buffer"]
-    model._episode_num = state["episode_num"]
     torch.set_rng_state(state["torch_rng"])
     np.random.set_state(state["numpy_rng"])
     if "python_rng" in state:  # checkpoints written before it was saved

@@ -252,16 +252,16 @@ class Run:
         self.bar.set_postfix(eval=f"{row['metric']:.3g}", refresh=False)
 
     # -- the run ----------------------------------------------------------------------
-    def _algorithm(self, ppo):
+    def _algorithm(self):
         """SB3's PPO, or robust PLR's (``runner.robust.RobustPPO``)."""
         if not self.robust:
-            return ppo
+            from stable_baselines3 import PPO
+            return PPO
         from runner.robust import RobustPPO
         return RobustPPO
 
     def train(self) -> float:
         import torch
-        from stable_baselines3 import PPO
         from stable_baselines3.common.logger import configure
         from stable_baselines3.common.utils import set_random_seed
         from tqdm import tqdm
@@ -285,7 +285,7 @@ class Run:
             path, state = resumed
             print(f"{self.out}: resuming from step {int(state['num_timesteps']):,}",
                   file=sys.stderr)
-            model = self._algorithm(PPO).load(path / "model.zip", env=self.venv, device="cpu")
+            model = self._algorithm().load(path / "model.zip", env=self.venv, device="cpu")
             self._resume(model, state)
         else:
             set_random_seed(self.setup.seeds["torch"])
@@ -295,8 +295,8 @@ class Run:
                 extra["rollout_buffer_class"] = MaskedRolloutBuffer
                 # the levels the workers' construction drew are never played (PPO resets)
                 self.venv.env_method("call_progression", "take_draws")
-            model = self._algorithm(PPO)("MlpPolicy", self.venv, device="cpu", verbose=0,
-                                         **ppo_kwargs(self.setup.ppo), **extra)
+            model = self._algorithm()("MlpPolicy", self.venv, device="cpu", verbose=0,
+                                       **ppo_kwargs(self.setup.ppo), **extra)
             self._start()
         model.set_logger(logger)
         self.bar = tqdm(total=total, initial=model.num_timesteps, unit="step",

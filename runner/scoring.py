@@ -76,4 +76,3 @@ class EpisodeScorer:
         self.levels = [deque(q) for q in state["levels"]]
         self.replays = [deque(q) for q in state["replays"]]
         self.replay = list(state["replay"])
-

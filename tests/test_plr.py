@@ -205,3 +205,11 @@ def test_each_domains_buffer_is_the_rule_on_uniforms_archived_runs():
     for d in envs.BUILT_IN:
         block = dict(envs.domain_config(d).plr)
         assert block == buffer(fewest_episodes(d)), d
+
+
+def test_the_runners_scores_are_the_teachers():
+    """The score names PLR accepts (``curriculum.plr.SCORES``) are those the runner
+    computes (``runner.scoring.TERMS``): the two lists are kept alike."""
+    from curriculum.plr import SCORES
+    from runner.scoring import TERMS
+    assert set(SCORES) == set(TERMS)

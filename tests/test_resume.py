@@ -154,4 +154,4 @@ def test_ppo_keeps_its_rollout_state_where_a_checkpoint_reads_it():
     model = PPO("MlpPolicy", gym.make("CartPole-v1"), n_steps=64, batch_size=64,
                 n_epochs=1, device="cpu")
     model.learn(64)
-    assert [a for a in checkpoint.PPO_IN_FLIGHT if not hasattr(model, a)] == []
+    assert [a for a in checkpoint.PPO_IN_FLIGHT.values() if not hasattr(model, a)] == []
