@@ -1,12 +1,14 @@
 """PLR's buffer per domain, by one rule on Uniform's archived quick-budget runs (Uniform: a
-reference no compared curriculum shapes): a worker's buffer holds a tenth of the fewest
-episodes a worker played in any of them, at most the authors' 1,000 levels and at least
-10, and replays once half of it is scored (within the first 5% of those episodes):
+reference no compared curriculum shapes): a teacher's buffer holds a tenth of the fewest
+episodes that teacher would have seen in any of them (one worker's for a teacher per
+worker, all the run's workers' for a shared one), at most the authors' 1,000 levels and at
+least 10, and replays once half of it is scored (within the first 5% of those episodes):
 
-    python scripts/plr_buffer.py            # per domain: episodes per worker, buffer, min_fill
+    python scripts/plr_buffer.py            # per domain: episodes per teacher, buffer, min_fill
 
-The values go into each domain's ``plr`` block (``conf/domain/*.yaml``, read by
-``conf/method/plr.yaml``); a test keeps them equal to what this prints."""
+The values go into each domain's ``plr`` block (``conf/domain/*.yaml``: ``worker`` read by
+``conf/method/plr.yaml``, ``shared`` by ``conf/method/plr_shared.yaml``); a test keeps them
+equal to what this prints."""
 
 from __future__ import annotations
 
@@ -21,18 +23,25 @@ REPO = Path(__file__).resolve().parents[1]
 CAP, FLOOR, SHARE = 1000, 10, 10
 
 
-def fewest_episodes(domain: str, runs: Path = REPO / "results" / "runs") -> int:
-    """The fewest episodes a worker played in any of Uniform's archived runs."""
-    counts = [int(pd.read_csv(f).groupby("worker").size().min())
-              for f in sorted((runs / domain / "uniform").glob("seed=*/curriculum.csv.gz"))]
-    if not counts:
+def fewest_episodes(domain: str, runs: Path = REPO / "results" / "runs") -> dict[str, int]:
+    """The fewest episodes one worker (``worker``) and one run (``shared``) played in any of
+    Uniform's archived runs of ``domain``."""
+    per_worker = [pd.read_csv(f).groupby("worker").size()
+                  for f in sorted((runs / domain / "uniform").glob("seed=*/curriculum.csv.gz"))]
+    if not per_worker:
         raise SystemExit(f"no archived Uniform run of {domain}")
-    return min(counts)
+    return {"worker": int(min(n.min() for n in per_worker)),
+            "shared": int(min(n.sum() for n in per_worker))}
 
 
 def buffer(episodes: int) -> dict:
     size = max(FLOOR, min(CAP, episodes // SHARE))
     return {"buffer_size": size, "min_fill": size // 2}
+
+
+def blocks(domain: str) -> dict[str, dict]:
+    """The domain's ``plr`` block: a buffer for each kind of teacher."""
+    return {kind: buffer(n) for kind, n in fewest_episodes(domain).items()}
 
 
 def main(argv=None) -> dict:
@@ -41,10 +50,10 @@ def main(argv=None) -> dict:
     args = ap.parse_args(argv)
     out = {}
     for d in args.domains:
-        n = fewest_episodes(d)
-        out[d] = buffer(n)
-        print(f"{d:<24} fewest episodes per worker {n:>6}  buffer_size {out[d]['buffer_size']:>5}"
-              f"  min_fill {out[d]['min_fill']:>4}")
+        episodes, out[d] = fewest_episodes(d), blocks(d)
+        for kind, b in out[d].items():
+            print(f"{d:<24} {kind:<7} fewest episodes {episodes[kind]:>7}  buffer_size "
+                  f"{b['buffer_size']:>5}  min_fill {b['min_fill']:>4}")
     return out
 
 

@@ -3,6 +3,7 @@ replay distribution, its buffer, its state, and its behaviour on a synthetic lea
 
 import numpy as np
 import pytest
+from omegaconf import OmegaConf
 
 from curriculum import PLR, make_progression
 
@@ -198,13 +199,20 @@ def test_a_robust_plr_run_trains(compose_cfg, tmp_path):
     assert run(cfg, tmp_path / "r", quiet=True) >= 0
 
 
-def test_each_domains_buffer_is_the_rule_on_uniforms_archived_runs():
-    """``conf/domain/*.yaml``'s ``plr`` blocks are what ``scripts/plr_buffer.py`` prints."""
+def test_each_domains_buffer_is_the_rule_on_uniforms_archived_runs(compose_cfg):
+    """``conf/domain/*.yaml``'s ``plr`` blocks are what ``scripts/plr_buffer.py`` prints, and
+    each method reads its own: ``plr`` a worker's buffer, ``plr_shared`` the run's."""
     import envs
-    from scripts.plr_buffer import buffer, fewest_episodes
+    from scripts.plr_buffer import blocks
     for d in envs.BUILT_IN:
-        block = dict(envs.domain_config(d).plr)
-        assert block == buffer(fewest_episodes(d)), d
+        block = OmegaConf.to_container(envs.domain_config(d).plr)
+        assert block == blocks(d), d
+    for method, kind in (("plr", "worker"), ("plr_shared", "shared")):
+        cfg = compose_cfg("domain=point_maze", f"method={method}")
+        want = envs.domain_config("point_maze").plr[kind]
+        assert (cfg.progression.buffer_size, cfg.progression.min_fill) == (
+            want.buffer_size, want.min_fill), method
+        assert cfg.progression.shared == (kind == "shared")
 
 
 def test_the_runners_scores_are_the_teachers():

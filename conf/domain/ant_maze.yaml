@@ -32,4 +32,6 @@ rcg:
   episode_length: 2000          # the cap: iterations are sized as if every episode ran to it
   walk_action_repeat: 5         # env steps per random decision of a walk: as far as random
                                 # torques go, 0.53 cells (0.21 at 1, 0.37-0.39 at 20-60)
-plr: {buffer_size: 26, min_fill: 13}   # PLR's buffer per worker, levels (scripts/plr_buffer.py)
+plr:          # PLR's buffer, levels, per teacher (scripts/plr_buffer.py)
+  worker: {buffer_size: 26, min_fill: 13}   # one per worker (method=plr)
+  shared: {buffer_size: 214, min_fill: 107}   # one for all workers (method=plr_shared)

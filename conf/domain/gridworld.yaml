@@ -29,4 +29,6 @@ ppo: {}                       # overrides of conf/ppo/ppo.yaml for this domain
 rcg:
   episode_length: 50           # the cap: iterations are sized as if every episode ran to it
   walk_action_repeat: 1         # one move per decision: walks cover the grid already
-plr: {buffer_size: 926, min_fill: 463}   # PLR's buffer per worker, levels (scripts/plr_buffer.py)
+plr:          # PLR's buffer, levels, per teacher (scripts/plr_buffer.py)
+  worker: {buffer_size: 926, min_fill: 463}   # one per worker (method=plr)
+  shared: {buffer_size: 1000, min_fill: 500}   # one for all workers (method=plr_shared)

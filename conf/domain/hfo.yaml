@@ -32,4 +32,6 @@ budgets:
                                 # results/calibration/budgets.txt)
   long: 3000000
 ppo: {}
-plr: {buffer_size: 1000, min_fill: 500}   # PLR's buffer per worker, levels (scripts/plr_buffer.py)
+plr:          # PLR's buffer, levels, per teacher (scripts/plr_buffer.py)
+  worker: {buffer_size: 1000, min_fill: 500}   # one per worker (method=plr)
+  shared: {buffer_size: 1000, min_fill: 500}   # one for all workers (method=plr_shared)

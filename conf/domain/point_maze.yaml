@@ -29,4 +29,6 @@ ppo: {}                       # overrides of conf/ppo/ppo.yaml for this domain
 rcg:
   episode_length: 300          # the cap: iterations are sized as if every episode ran to it
   walk_action_repeat: 2         # env steps per random decision of a walk (docs/design.md, "Reverse curriculum")
-plr: {buffer_size: 85, min_fill: 42}   # PLR's buffer per worker, levels (scripts/plr_buffer.py)
+plr:          # PLR's buffer, levels, per teacher (scripts/plr_buffer.py)
+  worker: {buffer_size: 85, min_fill: 42}   # one per worker (method=plr)
+  shared: {buffer_size: 683, min_fill: 341}   # one for all workers (method=plr_shared)

@@ -36,4 +36,6 @@ ppo:                          # overrides of conf/ppo/ppo.yaml, the same for eve
                               # (docs/design.md, "PPO", with the measurements behind them)
   gamma: 0.95                 # discount: a catch that kills costs less the later it comes
   features_extractor: {name: small_cnn, features_dim: 128}   # the 3 x 11 x 11 grid
-plr: {buffer_size: 192, min_fill: 96}   # PLR's buffer per worker, levels (scripts/plr_buffer.py)
+plr:          # PLR's buffer, levels, per teacher (scripts/plr_buffer.py)
+  worker: {buffer_size: 192, min_fill: 96}   # one per worker (method=plr)
+  shared: {buffer_size: 1000, min_fill: 500}   # one for all workers (method=plr_shared)
