@@ -14,7 +14,9 @@ out as the sweep skips it. Per domain and method it prints the runs done, starte
 folder that has not finished: its last checkpoint's step, or the scores an HTS-CR search
 has finished) and to do, with the core-hours left at the mean wall time of the cell's
 finished runs, or (``~``) at its domain's mean wall time per budget T where none has
-finished (``?`` where the domain has no finished run). A run's wall time is every
+finished (``?`` where the domain has no finished run). A seed marked ``*`` has a folder
+of a run that trained with other values (a budget changed since): it is to do again, with
+``replace=true`` on the sweep's line to move the old run aside. A run's wall time is every
 attempt's up to its last checkpoint (``runner.folder.record_wall``); a run resumed under
 earlier code, which timed its last attempt only, is shown apart and left out of the
 estimates."""
@@ -134,11 +136,15 @@ def state(rel: Path, roots, cfg=None) -> tuple[str, dict | None, Path | None]:
     """``done`` where any root holds the run finished (and, given its ``cfg``, its method
     has nothing pending there: an HTS-CR run's final run of today's phases), else
     ``started`` where one holds its folder, else ``todo``; with that copy's meta and
-    folder."""
+    folder. Given ``cfg``, a copy that trained with other values (a budget changed since)
+    is not this run: ``rerun`` where that is all the roots hold."""
+    from runner.folder import trained_otherwise
     from runner.methods import METHODS
-    found = []
+    found, other = [], False
     for root in roots:
         meta = _read_meta(Path(root) / rel)
+        if meta is not None and cfg is not None and trained_otherwise(cfg, Path(root) / rel):
+            meta, other = None, True
         if meta is not None:
             pending = cfg is not None and METHODS[cfg.baseline.name].pending
             if meta.get("status") == "finished" and pending and pending(cfg, Path(root) / rel):
@@ -148,7 +154,7 @@ def state(rel: Path, roots, cfg=None) -> tuple[str, dict | None, Path | None]:
             found.append((meta, Path(root) / rel))
     if found:
         return "started", *found[0]
-    return "todo", None, None
+    return ("rerun" if other else "todo"), None, None
 
 
 def _add(cell: Cell, seed: str, kind: str, meta: dict | None, folder: Path | None) -> None:
@@ -161,8 +167,8 @@ def _add(cell: Cell, seed: str, kind: str, meta: dict | None, folder: Path | Non
         how, left = progress(folder, meta, cell.scale)
         cell.started.append(f"{seed} ({how})")
         cell.left += left
-    else:
-        cell.todo.append(seed)
+    else:   # todo, or rerun: only runs of other values are there
+        cell.todo.append(seed + ("*" if kind == "rerun" else ""))
         cell.left += 1.0
 
 
@@ -223,6 +229,9 @@ def summary(cells: dict[tuple[str, str], Cell], per_budget: dict[str, float] | N
                  "(~: from the domain's finished runs, per budget T)")
         if unknown:
             text += f", and {len(unknown)} cells with no estimate ({', '.join(unknown)})"
+    if any(s.endswith("*") for c in cells.values() for s in c.todo):
+        text += (" *: its folder holds a run of other values (a changed budget or setting); "
+                 "rerun it with replace=true")
     return text + "."
 
 

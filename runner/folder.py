@@ -155,17 +155,23 @@ def record_wall(out: Path) -> None:
         write_json(meta_path, meta)
 
 
+def trained_otherwise(cfg: DictConfig, out: Path) -> list[str]:
+    """The values (``key: old -> new``) that the run in ``out`` trained with and ``cfg``
+    would change; none where the folder holds no run."""
+    saved = out / "config.yaml"
+    if not saved.exists():
+        return []
+    return differences(OmegaConf.to_container(OmegaConf.load(saved), resolve=True),
+                       OmegaConf.to_container(cfg, resolve=True))
+
+
 def check_same_run(cfg: DictConfig, out: Path) -> None:
     """A folder that holds a run (finished or not) that trains with other values
     (``runner.identity``: an older schema migrated first; reporting keys and the
     folder's place do not count) is never resumed or skipped as if it were this one:
     stop naming the differing keys, or with ``replace=true`` move it aside and train
     afresh."""
-    saved = out / "config.yaml"
-    if not saved.exists():
-        return
-    changes = differences(OmegaConf.to_container(OmegaConf.load(saved), resolve=True),
-                          OmegaConf.to_container(cfg, resolve=True))
+    changes = trained_otherwise(cfg, out)
     if not changes:
         return
     if cfg.get("replace"):

@@ -137,6 +137,17 @@ def test_sweep_status_expands_a_plan_and_costs_what_is_left(tmp_path):
          git_commit="1234567")
     search = meta(archive, "gridworld/hts_cr/seed=1", status="running", total_steps=1_000_000)
     (search / "hts_cr_search.csv").write_text("evaluation,env_steps\n0,1000000\n1,2500000\n")
+    # a finished run of another budget is not the plan's: to do again (marked *); one of
+    # the plan's own values stays done
+    from omegaconf import OmegaConf
+    from runner.compose import compose_all
+    same, other = compose_all(["+experiment=table_sota", "domain=gridworld",
+                               "method=friction_sampling", *extra]
+                              for extra in (["seed=0"], ["seed=2", "total_steps=500000"]))
+    OmegaConf.save(same, outputs / "gridworld/friction_sampling/seed=0/config.yaml")
+    stale = meta(outputs, "gridworld/friction_sampling/seed=2", status="finished",
+                 wall_seconds=50, git_commit="0000000")
+    OmegaConf.save(other, stale / "config.yaml")
     # the command line's seeds win over the experiment's range(0,5); RCG is n/a on HFO
     plan = tmp_path / "plan.txt"
     plan.write_text("# a comment\n+experiment=table_sota domain=gridworld,hfo "
@@ -146,7 +157,7 @@ def test_sweep_status_expands_a_plan_and_costs_what_is_left(tmp_path):
                              ("gridworld", "rcg"), ("hfo", "friction_sampling"),
                              ("hfo", "hts_cr")]
     fs, rcg, hts = (cells["gridworld", m] for m in ("friction_sampling", "rcg", "hts_cr"))
-    assert (fs.done, fs.started, fs.todo) == (["0"], ["1 (0.25M of 1.00M)"], ["2"])
+    assert (fs.done, fs.started, fs.todo) == (["0"], ["1 (0.25M of 1.00M)"], ["2*"])
     assert (rcg.done, rcg.todo, hts.todo, hts.scale) == (["1", "2"], ["0"], ["0", "2"], 10.0)
     assert (rcg.wall, rcg.partial) == ([200.0], [20.0])
     assert hts.started == ["1 (2 scores, 2.5M steps)"]  # a quarter of its 10 T
@@ -161,6 +172,7 @@ def test_sweep_status_expands_a_plan_and_costs_what_is_left(tmp_path):
     assert ("| gridworld | rcg | 2 (1,2) | — | 0 | 200-200 s; resumed, last attempt 20-20 s "
             "| 1234567 | 0.1 |") in text
     assert "3 of 15 runs done" in text and "2 cells with no estimate" in text
+    assert "rerun it with replace=true" in text
 
 
 def test_policy_at_tells_a_policy_that_pushes_one_way_from_a_random_one(tmp_path):

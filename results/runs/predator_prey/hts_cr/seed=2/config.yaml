@@ -31,11 +31,12 @@ domain:
     min_interval: 10
   calibration:
     steps: 2000000
+    cap: 2000000
     eval_every: 50000
   budgets:
     smoke: 4096
     quick: 2000000
-    paper: 5000000
+    long: 5000000
   ppo:
     gamma: 0.95
     features_extractor:
@@ -58,13 +59,16 @@ baseline:
   budget_multiplier: 10
   source_fraction: 0.0125
   target_fraction: 0.045
+  final_phases: scored
+  score_scale: 1
 noise:
   kind: none
 budget:
   name: quick
+  folder_suffix: ''
   eval_every: null
   evals: 20
-algo:
+ppo:
   learning_rate: 0.00025
   n_steps: 256
   batch_size: 256
@@ -81,6 +85,7 @@ algo:
   activation: tanh
   features_extractor: null
   normalize_reward: true
+schema: 2
 seed: 2
 workers: 8
 vec_env: dummy
