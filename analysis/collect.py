@@ -134,6 +134,9 @@ def load_run(path: Path) -> pd.DataFrame:
     except (yaml.YAMLError, OmegaConfBaseException, AttributeError, TypeError) as e:
         raise ValueError(f"config.yaml is not a run's config ({type(e).__name__}: "
                          f"{str(e).splitlines()[0] if str(e) else ''})") from None
+    earlier = earlier_budget(cfg)
+    if earlier:
+        raise ValueError(earlier)
     ev = _read_complete_csv(eval_path(path))
     search = 0
     hts_cr = (path / "hts_cr_search.csv").exists()
@@ -157,6 +160,20 @@ def load_run(path: Path) -> pd.DataFrame:
     })[ALL_COLUMNS]
     return pd.concat([frame, best_score_rows(path, frame)], ignore_index=True) if hts_cr \
         else frame
+
+
+def earlier_budget(cfg) -> str | None:
+    """Why a run is not of today's budget, or ``None``: it trained the steps its budget
+    had then (no ``total_steps`` of its own) and the repository's domain config gives that
+    budget other steps now (a recalibration), so it would mix two budgets in one cell."""
+    name = OmegaConf.select(cfg, "budget.name")
+    steps = OmegaConf.select(cfg, "total_steps")
+    then = OmegaConf.select(cfg, f"domain.budgets.{name}") if name else None
+    today = (repo_config("domain", str(cfg.domain.name)).get("budgets") or {}).get(name)
+    if steps is None or then != steps or today is None or today == then:
+        return None
+    return (f"trained at the {name} budget's earlier {int(then):,} steps (today "
+            f"{int(today):,}): rerun it with replace=true")
 
 
 def repo_config(group: str, name: str) -> dict:
