@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import argparse
 import math
+import os
 from pathlib import Path
 
 import pandas as pd
@@ -377,11 +378,26 @@ def claim_cells(df: pd.DataFrame) -> tuple[Cells, Cells, Cells]:
             Cells({**ours, **area}, methods, domains))
 
 
+def skipped_list(skipped) -> str:
+    """The skipped runs as a markdown list: one line a run, or one line for the runs that
+    share a reason (a recalibrated domain's runs), under their common folder."""
+    by_reason: dict[str, list[str]] = {}
+    for s in skipped:
+        by_reason.setdefault(s.reason, []).append(s.run)
+    lines = []
+    for reason, runs in by_reason.items():
+        if len(runs) == 1:
+            lines.append(f"- `{runs[0]}`: {reason}")
+        else:
+            lines.append(f"- {len(runs)} runs under `{os.path.commonpath(runs)}`: {reason}")
+    return "\n".join(lines) or "none"
+
+
 def write_tables(df: pd.DataFrame, skipped, out: Path, command: str) -> list[Path]:
     tables = out / "tables"
     tables.mkdir(parents=True, exist_ok=True)
     written = []
-    skipped_md = "\n".join(f"- `{s.run}`: {s.reason}" for s in skipped if not s.local) or "none"
+    skipped_md = skipped_list([s for s in skipped if not s.local])
     for name, spec in TABLES.items():
         spec = resolve(df, spec)
         ours = cells(df, spec)

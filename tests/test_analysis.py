@@ -191,7 +191,8 @@ def test_bad_run_folders_are_reported_by_name_and_skipped(tmp_path):
     (other / "config.yaml").write_text("lr: 0.1\n")
     # the quick budget's steps as they were before a recalibration: not mixed into a cell;
     # its own total_steps (a test's, a smoke run's) or today's steps are tabled as ever
-    for seed, then, steps in ((6, 1000, 1000), (7, 2050000, 2050000), (8, 1000, 2000)):
+    for seed, then, steps in ((6, 1000, 1000), (7, 2050000, 2050000), (8, 1000, 2000),
+                              (9, 1000, 1000)):
         run = fake_run(tmp_path, "point_maze", "rcg", seed, [0.1, 0.2], baseline="rcg")
         cfg = OmegaConf.load(run / "config.yaml")
         cfg.budget, cfg.domain.budgets, cfg.total_steps = {"name": "quick"}, {"quick": then}, steps
@@ -200,7 +201,7 @@ def test_bad_run_folders_are_reported_by_name_and_skipped(tmp_path):
     reasons = {Path(s.run).name: s.reason for s in skipped}
     assert reasons["seed=6"] == ("trained at the quick budget's earlier 1,000 steps (today "
                                  "2,050,000): rerun it with replace=true")
-    assert {"seed=7", "seed=8"}.isdisjoint(reasons)
+    assert {"seed=7", "seed=8"}.isdisjoint(reasons) and reasons["seed=9"] == reasons["seed=6"]
     assert sorted(df[df.method == "rcg"].seed.unique()) == [7, 8]
     assert "half-written" in reasons["seed=0"] and "missing" in reasons["seed=1"]
     assert "not valid JSON" in reasons["seed=2"] and "not finished" in reasons["seed=3"]
@@ -209,6 +210,9 @@ def test_bad_run_folders_are_reported_by_name_and_skipped(tmp_path):
     tables.write_tables(df, skipped, tmp_path / "out", "make tables")
     md = (tmp_path / "out/tables/sota.md").read_text()
     assert str(half) in md and str(running) in md
+    # runs skipped for one reason share a line
+    assert (f"- 2 runs under `{tmp_path / 'point_maze' / 'rcg'}`: trained at the quick "
+            "budget's earlier") in md
 
 
 def test_tables_and_figures_cli_write_every_file(tmp_path):
