@@ -173,7 +173,7 @@ def earlier_budget(cfg) -> str | None:
     if steps is None or then != steps or today is None or today == then:
         return None
     return (f"trained at the {name} budget's earlier {int(then):,} steps (today "
-            f"{int(today):,}): rerun it with replace=true")
+            f"{int(today):,}): to rerun with replace=true")
 
 
 def repo_config(group: str, name: str) -> dict:

@@ -11,11 +11,17 @@ END = "<!-- /headline -->"
 
 
 def headline(sota_md: str) -> str:
-    """The table under ``## This reproduction`` of ``sota.md``'s text."""
+    """The table under ``## This reproduction`` of ``sota.md``'s text, and the runs it
+    skipped, where there are any (a domain whose cells are being retrained)."""
     section = sota_md.split("\n## This reproduction\n", 1)[1]
     lines = [line for line in section.split("\n#", 1)[0].splitlines() if line.startswith("|")]
     if not lines:
         raise ValueError("sota.md: no table under '## This reproduction'")
+    skipped = sota_md.split("\n## Runs skipped\n", 1)[1].split("\n#", 1)[0] \
+        if "\n## Runs skipped\n" in sota_md else ""
+    skipped = [line for line in skipped.splitlines() if line.startswith("- ")]
+    if skipped:
+        lines += ["", "Not in the table (`results/tables/sota.md`, \"Runs skipped\"):", *skipped]
     return "\n".join(lines)
 
 

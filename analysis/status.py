@@ -16,7 +16,8 @@ has finished) and to do, with the core-hours left at the mean wall time of the c
 finished runs, or (``~``) at its domain's mean wall time per budget T where none has
 finished (``?`` where the domain has no finished run). A seed marked ``*`` has a folder
 of a run that trained with other values (a budget changed since): it is to do again, with
-``replace=true`` on the sweep's line to move the old run aside. A run's wall time is every
+``replace=true`` on the sweep's line to move the old run aside, costed (``≈``) at that
+run's wall time scaled to today's env steps until one at today's values finishes. A run's wall time is every
 attempt's up to its last checkpoint (``runner.folder.record_wall``); a run resumed under
 earlier code, which timed its last attempt only, is shown apart and left out of the
 estimates."""
@@ -47,6 +48,7 @@ class Cell:
     todo: list[str] = field(default_factory=list)
     wall: list[float] = field(default_factory=list)      # finished runs timed whole
     partial: list[float] = field(default_factory=list)   # resumed, only the last attempt timed
+    scaled: list[float] = field(default_factory=list)    # a rerun's old run, to today's steps
     commits: set[str] = field(default_factory=set)
     left: float = 0.0          # the fraction of a run still to train, summed over seeds
     scale: float = 1.0         # a run's env steps in budgets T (HTS-CR: its 10 T)
@@ -140,11 +142,13 @@ def state(rel: Path, roots, cfg=None) -> tuple[str, dict | None, Path | None]:
     is not this run: ``rerun`` where that is all the roots hold."""
     from runner.folder import trained_otherwise
     from runner.methods import METHODS
-    found, other = [], False
+    found, other = [], None
     for root in roots:
         meta = _read_meta(Path(root) / rel)
         if meta is not None and cfg is not None and trained_otherwise(cfg, Path(root) / rel):
-            meta, other = None, True
+            if meta.get("status") == "finished" or other is None:
+                other = meta
+            meta = None
         if meta is not None:
             pending = cfg is not None and METHODS[cfg.baseline.name].pending
             if meta.get("status") == "finished" and pending and pending(cfg, Path(root) / rel):
@@ -154,7 +158,19 @@ def state(rel: Path, roots, cfg=None) -> tuple[str, dict | None, Path | None]:
             found.append((meta, Path(root) / rel))
     if found:
         return "started", *found[0]
-    return ("rerun" if other else "todo"), None, None
+    if other is not None:   # the old run's meta: its wall time, scaled, costs the rerun
+        return "rerun", _scaled(other, cfg), None
+    return "todo", None, None
+
+
+def _scaled(meta: dict, cfg) -> dict:
+    """A finished run's meta with its wall time scaled to ``cfg``'s env steps (a run of a
+    changed budget costs its rerun in proportion); without a wall time, as it is."""
+    steps = meta.get("total_steps")
+    if meta.get("status") != "finished" or "wall_seconds" not in meta or not steps \
+            or not wall_whole(meta):
+        return {}
+    return {"wall_seconds": float(meta["wall_seconds"]) * float(cfg.total_steps) / float(steps)}
 
 
 def _add(cell: Cell, seed: str, kind: str, meta: dict | None, folder: Path | None) -> None:
@@ -170,6 +186,8 @@ def _add(cell: Cell, seed: str, kind: str, meta: dict | None, folder: Path | Non
     else:   # todo, or rerun: only runs of other values are there
         cell.todo.append(seed + ("*" if kind == "rerun" else ""))
         cell.left += 1.0
+        if meta and "wall_seconds" in meta:
+            cell.scaled.append(meta["wall_seconds"])
 
 
 def _cells(entries) -> dict[tuple[str, str], Cell]:
@@ -206,12 +224,15 @@ def _per_budget(cells: dict[tuple[str, str], Cell]) -> dict[str, float]:
 
 def _hours_left(cell: Cell, domain: str, per_budget: dict[str, float]) -> tuple[float | None, str]:
     """The core-hours a cell has left, at the mean wall time of its finished runs, or
-    (marked ``~``) where none has finished, at its domain's mean per budget T times the
-    cell's budgets; ``None`` where neither is known."""
+    (marked ``≈``) of its runs of other values scaled to today's env steps, or (marked
+    ``~``) at its domain's mean per budget T times the cell's budgets; ``None`` where
+    none is known."""
     if cell.left == 0:
         return 0.0, ""
     if cell.wall:
         return cell.left * sum(cell.wall) / len(cell.wall) / 3600, ""
+    if cell.scaled:
+        return cell.left * sum(cell.scaled) / len(cell.scaled) / 3600, "≈"
     if domain in per_budget:
         return cell.left * per_budget[domain] * cell.scale / 3600, "~"
     return None, ""
@@ -226,7 +247,8 @@ def summary(cells: dict[tuple[str, str], Cell], per_budget: dict[str, float] | N
         left = {k: _hours_left(c, k[0], per_budget)[0] for k, c in cells.items()}
         unknown = [f"{d}/{m}" for (d, m), h in left.items() if h is None]
         text += (f"; about {sum(h for h in left.values() if h):.0f} core-hours left "
-                 "(~: from the domain's finished runs, per budget T)")
+                 "(~: from the domain's finished runs, per budget T; ≈: from the cell's runs "
+                 "of other values, scaled to today's steps)")
         if unknown:
             text += f", and {len(unknown)} cells with no estimate ({', '.join(unknown)})"
     if any(s.endswith("*") for c in cells.values() for s in c.todo):

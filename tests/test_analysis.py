@@ -200,7 +200,7 @@ def test_bad_run_folders_are_reported_by_name_and_skipped(tmp_path):
     df, skipped = collect(tmp_path)
     reasons = {Path(s.run).name: s.reason for s in skipped}
     assert reasons["seed=6"] == ("trained at the quick budget's earlier 1,000 steps (today "
-                                 "2,050,000): rerun it with replace=true")
+                                 "2,050,000): to rerun with replace=true")
     assert {"seed=7", "seed=8"}.isdisjoint(reasons) and reasons["seed=9"] == reasons["seed=6"]
     assert sorted(df[df.method == "rcg"].seed.unique()) == [7, 8]
     assert "half-written" in reasons["seed=0"] and "missing" in reasons["seed=1"]

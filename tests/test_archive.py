@@ -149,16 +149,16 @@ def test_make_run_then_make_tables_on_a_fresh_clone(tmp_path, monkeypatch, capsy
     from analysis.collect import default_sources
     from runner.compose import compose
     from runner.run import run
-    archived = REPO / "results/runs/gridworld/friction_sampling/seed=0"
-    shutil.copytree(archived, tmp_path / "results/runs/gridworld/friction_sampling/seed=0")
+    cell = "point_maze/friction_sampling/seed=0"
+    shutil.copytree(REPO / "results/runs" / cell, tmp_path / "results/runs" / cell)
     monkeypatch.chdir(tmp_path)
-    run(compose("budget=smoke", "progress_bar=false"), Path("outputs/gridworld/friction_sampling/seed=0"),
-        quiet=True)
+    run(compose("domain=point_maze", "budget=smoke", "progress_bar=false"),
+        Path("outputs") / cell, quiet=True)
     assert default_sources() == [Path("results/runs"), Path("outputs")]
     tables.main(["--out", "results"])
     sota = Path("results/tables/sota.md").read_text()
-    assert "skipped outputs/gridworld/friction_sampling/seed=0: not tabled" in capsys.readouterr().err
-    assert "| Friction-based (sampling) | **100.0** (1) |" in sota.split("## The paper")[0]
+    assert f"skipped outputs/{cell}: not tabled" in capsys.readouterr().err
+    assert "| Friction-based (sampling) | — | **100.0** (1) |" in sota.split("## The paper")[0]
     assert "## Runs skipped\n\nnone" in sota
     from analysis import figures
     assert Path("results/figures/curves_sota.png") in figures.main(["--out", "results/figures"])
@@ -211,3 +211,12 @@ def test_the_readme_headline_is_the_committed_comparison_table():
     assert with_headline(readme, sota) == readme, "run make tables"
     assert headline(sota).splitlines()[0].startswith("| Method |")
     assert with_headline(readme, sota.replace("100.0 ± 0.0", "99.0 ± 1.0")) != readme
+
+
+def test_the_headline_names_the_runs_the_table_skipped():
+    from analysis.readme import headline
+    table = "# T\n\n## This reproduction\n\n| Method | A |\n|---|---|\n| X | 1 |\n\n## Other\n"
+    assert headline(table + "\n## Runs skipped\n\nnone\n") == "| Method | A |\n|---|---|\n| X | 1 |"
+    got = headline(table + "\n## Runs skipped\n\n- 2 runs under `r/a`: old budget\n").splitlines()
+    assert got[3:] == ["", 'Not in the table (`results/tables/sota.md`, "Runs skipped"):',
+                       "- 2 runs under `r/a`: old budget"]

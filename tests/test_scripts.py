@@ -141,13 +141,18 @@ def test_sweep_status_expands_a_plan_and_costs_what_is_left(tmp_path):
     # the plan's own values stays done
     from omegaconf import OmegaConf
     from runner.compose import compose_all
-    same, other = compose_all(["+experiment=table_sota", "domain=gridworld",
-                               "method=friction_sampling", *extra]
-                              for extra in (["seed=0"], ["seed=2", "total_steps=500000"]))
+    same, other, hfo = compose_all(["+experiment=table_sota", "method=friction_sampling", *extra]
+                                   for extra in (["domain=gridworld", "seed=0"],
+                                                 ["domain=gridworld", "seed=2", "total_steps=300000"],
+                                                 ["domain=hfo", "seed=0", "total_steps=2000000"]))
     OmegaConf.save(same, outputs / "gridworld/friction_sampling/seed=0/config.yaml")
     stale = meta(outputs, "gridworld/friction_sampling/seed=2", status="finished",
                  wall_seconds=50, git_commit="0000000")
     OmegaConf.save(other, stale / "config.yaml")
+    # a cell with only a run of twice today's steps: costed at half its wall time
+    stale = meta(archive, "hfo/friction_sampling/seed=0", status="finished", wall_seconds=400,
+                 total_steps=2_000_000, git_commit="0000000")
+    OmegaConf.save(hfo, stale / "config.yaml")
     # the command line's seeds win over the experiment's range(0,5); RCG is n/a on HFO
     plan = tmp_path / "plan.txt"
     plan.write_text("# a comment\n+experiment=table_sota domain=gridworld,hfo "
@@ -167,11 +172,13 @@ def test_sweep_status_expands_a_plan_and_costs_what_is_left(tmp_path):
     assert _hours_left(rcg, "gridworld", per_budget) == (200 / 3600, "")
     assert _hours_left(hts, "gridworld", per_budget) == (2.75 * 10 * 150 / 3600, "~")
     assert _hours_left(cells["hfo", "hts_cr"], "hfo", per_budget) == (None, "")
+    assert cells["hfo", "friction_sampling"].todo == ["0*", "1", "2"]
+    assert _hours_left(cells["hfo", "friction_sampling"], "hfo", per_budget) == (3 * 200 / 3600, "≈")
     text = report([plan], (outputs, archive))
     assert "| gridworld | hts_cr | 0 (—) | 1 (2 scores, 2.5M steps) | 0,2 | — | — | ~1.1 |" in text
     assert ("| gridworld | rcg | 2 (1,2) | — | 0 | 200-200 s; resumed, last attempt 20-20 s "
             "| 1234567 | 0.1 |") in text
-    assert "3 of 15 runs done" in text and "2 cells with no estimate" in text
+    assert "3 of 15 runs done" in text and "1 cells with no estimate" in text
     assert "rerun it with replace=true" in text
 
 

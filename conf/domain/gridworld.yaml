@@ -22,8 +22,8 @@ calibration:                  # Uniform's long runs that set budgets.quick (conf
   eval_every: 10000
 budgets:                      # total env steps per run, by budget (conf/budget/)
   smoke: 2048
-  quick: 1000000               # the earlier calibration's cap, until the 4M one sets it
-                                # (docs/design.md, "Budgets"; results/calibration/budgets.txt)
+  quick: 500000                # env steps: the calibration rule (docs/design.md, "Budgets";
+                                # results/calibration/budgets.txt)
   long: 1000000
 ppo: {}                       # overrides of conf/ppo/ppo.yaml for this domain
 rcg:

@@ -1,0 +1,81 @@
+domain:
+  name: gridworld
+  table:
+    label: GW Maze
+    unit: '%'
+    order: 1
+  bench:
+    steps: 50000
+    target: 50000
+  env: {}
+  mapping:
+    start_distance:
+      easy: 1.0
+      hard: 14.0
+  performance: clipped_return
+  initial_performance: 0.0
+  target_performance: 151.0
+  eval:
+    episodes: 50
+    metric: success
+    deterministic: false
+    threshold: 0.8
+  workers: 4
+  friction:
+    min_interval: 20
+  calibration:
+    steps: 1000000
+    eval_every: 10000
+  budgets:
+    smoke: 2048
+    quick: 1000000
+    paper: 1000000
+  ppo: {}
+  rcg:
+    episode_length: 50
+    walk_action_repeat: 1
+progression:
+  name: friction
+  formulation: sampling
+  label: friction_sampling
+  title: Friction-based (sampling)
+  min_interval: 20
+  ratio: null
+baseline:
+  name: none
+noise:
+  kind: none
+budget:
+  name: quick
+  eval_every: null
+  evals: 20
+algo:
+  learning_rate: 0.00025
+  n_steps: 256
+  batch_size: 256
+  n_epochs: 4
+  gamma: 0.99
+  gae_lambda: 0.95
+  clip_range: 0.2
+  ent_coef: 0.01
+  vf_coef: 0.5
+  max_grad_norm: 0.5
+  net_arch:
+  - 64
+  - 64
+  activation: tanh
+  features_extractor: null
+  normalize_reward: true
+seed: 0
+workers: 1
+vec_env: dummy
+total_steps: 1000000
+eval_every: null
+eval_episodes: 50
+checkpoint_every: null
+eval_from: null
+progress_bar: false
+torch_threads: 1
+replace: false
+method: friction_sampling_w1
+out_dir: outputs/gridworld/friction_sampling_w1/seed=0
