@@ -17,8 +17,8 @@ finished runs, or (``~``) at its domain's mean wall time per budget T where none
 finished (``?`` where the domain has no finished run). A seed marked ``*`` has a folder
 of a run that trained with other values (a budget changed since): it is to do again, with
 ``replace=true`` on the sweep's line to move the old run aside, costed (``≈``) at that
-run's wall time scaled to today's env steps until one at today's values finishes. A run's wall time is every
-attempt's up to its last checkpoint (``runner.folder.record_wall``); a run resumed under
+run's wall time scaled to today's env steps until one at today's values finishes. A
+run's wall time is every attempt's up to its last checkpoint (``runner.folder.record_wall``); a run resumed under
 earlier code, which timed its last attempt only, is shown apart and left out of the
 estimates."""
 
@@ -164,8 +164,9 @@ def state(rel: Path, roots, cfg=None) -> tuple[str, dict | None, Path | None]:
 
 
 def _scaled(meta: dict, cfg) -> dict:
-    """A finished run's meta with its wall time scaled to ``cfg``'s env steps (a run of a
-    changed budget costs its rerun in proportion); without a wall time, as it is."""
+    """``{"wall_seconds"}``: a finished run's wall time scaled to ``cfg``'s env steps (a
+    run of a changed budget costs its rerun in proportion); empty where it was not timed
+    whole."""
     steps = meta.get("total_steps")
     if meta.get("status") != "finished" or "wall_seconds" not in meta or not steps \
             or not wall_whole(meta):

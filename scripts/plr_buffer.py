@@ -39,9 +39,10 @@ def buffer(episodes: int) -> dict:
     return {"buffer_size": size, "min_fill": size // 2}
 
 
-def blocks(domain: str) -> dict[str, dict]:
-    """The domain's ``plr`` block: a buffer for each kind of teacher."""
-    return {kind: buffer(n) for kind, n in fewest_episodes(domain).items()}
+def blocks(domain: str, episodes: dict[str, int] | None = None) -> dict[str, dict]:
+    """The domain's ``plr`` block: a buffer for each kind of teacher (from ``episodes``,
+    :func:`fewest_episodes`, where given)."""
+    return {kind: buffer(n) for kind, n in (episodes or fewest_episodes(domain)).items()}
 
 
 def main(argv=None) -> dict:
@@ -50,7 +51,8 @@ def main(argv=None) -> dict:
     args = ap.parse_args(argv)
     out = {}
     for d in args.domains:
-        episodes, out[d] = fewest_episodes(d), blocks(d)
+        episodes = fewest_episodes(d)
+        out[d] = blocks(d, episodes)
         for kind, b in out[d].items():
             print(f"{d:<24} {kind:<7} fewest episodes {episodes[kind]:>7}  buffer_size "
                   f"{b['buffer_size']:>5}  min_fill {b['min_fill']:>4}")
