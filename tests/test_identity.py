@@ -11,6 +11,7 @@ import pytest
 import yaml
 from omegaconf import OmegaConf
 
+from analysis.collect import earlier_budget
 from analysis.layout import TABLES
 from runner import ConfigError
 from runner.folder import run_folders
@@ -41,10 +42,17 @@ def test_every_archived_run_is_the_run_its_method_names_today():
     cells = sorted({(r.parent.parent.name, r.parent.name) for r in runs})
     composed = dict(zip(cells, compose_all(
         ["progress_bar=false", f"domain={d}", f"method={m}", "budget=quick"] for d, m in cells)))
+    budget_keys = {"total_steps", "eval_interval"}
     for r in runs:
         want = plain(composed[(r.parent.parent.name, r.parent.name)])
         want["seed"] = int(r.name.split("=")[1])
-        assert differences(saved(r), want) == [], r
+        changed = differences(saved(r), want)
+        if earlier_budget(OmegaConf.create(saved(r))):
+            # trained at its budget's earlier steps (a recalibrated domain): its budget alone
+            # differs, so a plan reruns it (make status marks it) and the tables skip it
+            assert changed and {c.split(":")[0] for c in changed} <= budget_keys, (r, changed)
+        else:
+            assert changed == [], r
 
 
 def test_hts_cr_scoring_runs_migrate_as_the_same_runs():
@@ -53,7 +61,9 @@ def test_hts_cr_scoring_runs_migrate_as_the_same_runs():
     search replays them as finished."""
     from runner.compose import compose_all
     from runner.hts_cr import Split, run_seed, schedule_cfg
-    parents = sorted(ARCHIVE.glob("*/hts_cr/seed=*"))
+    # a search of a recalibrated budget (the tables skip it) is rerun whole, not replayed
+    parents = [p for p in sorted(ARCHIVE.glob("*/hts_cr/seed=*"))
+               if not earlier_budget(OmegaConf.create(saved(p)))]
     checked = 0
     for p, cfg in zip(parents, compose_all(["progress_bar=false", "method=hts_cr",
                                             f"domain={p.parent.parent.name}", p.name]
@@ -67,7 +77,7 @@ def test_hts_cr_scoring_runs_migrate_as_the_same_runs():
                 want["seed"] = run_seed(cfg.seed, int(sub.name.split("_")[1]))
                 assert differences(saved(sub), want) == [], sub
                 checked += 1
-    assert checked >= 2985
+    assert checked >= 2410   # the grid world's searches, trained at its 1M budget, aside
 
 
 def test_migrations_bring_a_first_schema_config_to_the_current_one(compose_cfg):
@@ -94,7 +104,7 @@ def test_migrations_bring_a_first_schema_config_to_the_current_one(compose_cfg):
     ("domain.mapping.start_distance.hard=10", "domain.mapping.start_distance.hard: 14.0 -> 10"),
     ("progression.formulation=speed", "progression.formulation: 'sampling' -> 'speed'"),
     ("noise=local", "noise.kind: 'none' -> 'local'"),
-    ("budget.evals=10", "eval_interval: 50000 -> 100000"),
+    ("budget.evals=10", "eval_interval: 25000 -> 50000"),
 ])
 def test_a_training_key_is_identity(compose_cfg, override, key):
     base = plain(compose_cfg())
