@@ -284,7 +284,7 @@ def test_every_parameter_a_run_builds_with_is_in_its_config(compose_cfg, tmp_pat
     from curriculum.noise import PARAMS
     from curriculum.parallel import exponential_slopes
     from runner.config import noise_for, seeds
-    from runner.rcg import RCGPlugin
+    from runner.rcg import RCGPlugin, iteration_plan
     for kind, params in PARAMS.items():
         cfg = compose_cfg(f"noise={kind}")
         assert set(cfg.noise) - {"kind"} == set(params), kind
@@ -297,9 +297,14 @@ def test_every_parameter_a_run_builds_with_is_in_its_config(compose_cfg, tmp_pat
     s = seeds(cfg.seed, cfg.workers)
     algo = RCGPlugin(cfg, tmp_path, s["env"], s["progression"][0]).algo
     b = cfg.baseline
-    assert (algo.n_states, algo.n_old, algo.base_walk_length, algo.max_walk_length,
+    # the starts per iteration: the configured ones, or fewer where the budget's iterations
+    # would measure too few of them (runner.rcg.iteration_plan, from the config alone)
+    plan = iteration_plan(cfg)
+    assert (algo.n_new, algo.n_old) == (plan["n_new"], plan["n_old"])
+    assert plan["n_new"] <= b.n_new and plan["n_old"] <= b.n_old
+    assert (algo.n_states, algo.base_walk_length, algo.max_walk_length,
             algo.low, algo.high, algo.min_rollouts, algo.n_replay_seeds) == (
-        b.n_states, b.n_old, b.walk_length, b.max_walk_length, b.low, b.high,
+        b.n_states, b.walk_length, b.max_walk_length, b.low, b.high,
         b.min_rollouts, b.n_replay_seeds)
     assert isinstance(algo.replay, ProgressReplay)
     assert (algo.replay.keep_low, algo.replay.keep_high, algo.replay.alpha) == (
