@@ -30,5 +30,5 @@ rcg:
   episode_length: 50           # the cap: iterations are sized as if every episode ran to it
   walk_action_repeat: 1         # one move per decision: walks cover the grid already
 plr:          # PLR's buffer, levels, per teacher (scripts/plr_buffer.py)
-  worker: {buffer_size: 926, min_fill: 463}   # one per worker (method=plr)
+  worker: {buffer_size: 468, min_fill: 234}   # one per worker (method=plr)
   shared: {buffer_size: 1000, min_fill: 500}   # one for all workers (method=plr_shared)
