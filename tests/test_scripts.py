@@ -105,6 +105,24 @@ def test_compare_groups_prints_each_groups_statistics(tmp_path, capsys):
     assert "per_worker/seed=101: not finished (status 'running')" in out
 
 
+def test_compare_tables_names_each_changed_cell_with_old_and_new(tmp_path, capsys):
+    from scripts.compare_tables import main
+    old, new = tmp_path / "old", tmp_path / "new"
+    old.mkdir(), new.mkdir()
+    head = "# T\n\nGenerated from 3 runs.\n\n## This reproduction\n\n| Method | A | B |\n|---|---|---|\n"
+    (old / "t.md").write_text(head + "| x | 1.0 | 2.0 |\n| y | 3.0 | 4.0 |\n")
+    (new / "t.md").write_text(head.replace("3 runs", "4 runs")
+                              + "| x | 1.0 | 2.5 |\n| z | 5.0 | 6.0 |\n")
+    changes = main([str(old), str(new)])
+    assert changes == [("t.md", "This reproduction", "x", "B", "2.0", "2.5"),
+                       ("t.md", "This reproduction", "y", "A", "3.0", None),
+                       ("t.md", "This reproduction", "y", "B", "4.0", None),
+                       ("t.md", "This reproduction", "z", "A", None, "5.0"),
+                       ("t.md", "This reproduction", "z", "B", None, "6.0")]
+    assert "  x | B: 2.0 -> 2.5" in capsys.readouterr().out
+    assert main([str(old), str(new), "--column", "A"])[0][2:] == ("y", "A", "3.0", None)
+
+
 def test_bench_eval_times_one_evaluation_and_a_whole_run_both_ways(capsys):
     from scripts.bench_eval import main
     main(["--domains", "gridworld", "--repeats", "1",

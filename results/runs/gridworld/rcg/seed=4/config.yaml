@@ -1,5 +1,12 @@
 domain:
   name: gridworld
+  table:
+    label: GW Maze
+    unit: '%'
+    order: 1
+  bench:
+    steps: 50000
+    target: 50000
   env: {}
   mapping:
     start_distance:
@@ -17,21 +24,31 @@ domain:
   friction:
     min_interval: 20
   calibration:
-    steps: 1000000
+    steps: 500000
+    cap: 4000000
     eval_every: 10000
   budgets:
     smoke: 2048
-    quick: 1000000
-    paper: 1000000
+    quick: 500000
+    long: 1000000
   ppo: {}
   rcg:
     episode_length: 50
     walk_action_repeat: 1
+  plr:
+    worker:
+      buffer_size: 468
+      min_fill: 234
+    shared:
+      buffer_size: 1000
+      min_fill: 500
 progression:
   name: none
   label: target
+  title: Target only
 baseline:
   name: rcg
+  title: Reverse curriculum
   iterations: 20
   min_share: 0.5
   walk_length: 50
@@ -42,6 +59,9 @@ baseline:
   n_old: 100
   n_replay_seeds: 300
   replay: progress
+  replay_keep_low: 0.02
+  replay_keep_high: 0.98
+  replay_alpha: 0.3
   low: 0.1
   high: 0.9
   min_rollouts: 2
@@ -50,9 +70,10 @@ noise:
   kind: none
 budget:
   name: quick
+  folder_suffix: ''
   eval_every: null
   evals: 20
-algo:
+ppo:
   learning_rate: 0.00025
   n_steps: 256
   batch_size: 256
@@ -67,16 +88,20 @@ algo:
   - 64
   - 64
   activation: tanh
+  features_extractor: null
   normalize_reward: true
+schema: 2
 seed: 4
 workers: 4
 vec_env: dummy
-total_steps: 1000000
+total_steps: 500000
 eval_every: null
 eval_episodes: 50
 checkpoint_every: null
+eval_from: null
 progress_bar: false
 torch_threads: 1
-replace: false
+torch_mkldnn: true
+replace: true
 method: rcg
 out_dir: outputs/gridworld/rcg/seed=4
