@@ -34,12 +34,23 @@ TABLES = {
                  "(ALP-GMM, SPDL), Uniform and target only",
         "rows": [("friction_sampling", None), ("exponential", None),
                  ("hts_cr_best_score", "HTS-CR (best score)"), ("hts_cr", "HTS-CR (final run)"),
+                 ("hts_cr_scores_x5_best_score", "HTS-CR, scores x5 (best score)"),
+                 ("hts_cr_scores_x5", "HTS-CR, scores x5 (final run)"),
                  ("rcg", None), ("alp_gmm", None), ("spdl", None),
                  ("uniform", None), ("target", None)],
         "domains": DOMAINS, "groups": None, "open": True,
         # HTS-CR's search and final run cost 10 runs: 3 seeds where that is over 3 hours
         # of one core (results/README.md)
-        "seeds": {("hts_cr", "predator_prey"): 3, ("hts_cr", "ant_maze"): 3}},
+        "seeds": {("hts_cr", "predator_prey"): 3, ("hts_cr", "ant_maze"): 3,
+                  ("hts_cr_scores_x5", "gridworld"): 3, ("hts_cr_scores_x5", "point_maze"): 3},
+        # the other reading of HTS-CR's "10 times" (every score 5 times longer, 46 T a
+        # search): a sensitivity check where it is affordable, not a method of the
+        # comparison (not aggregated, not in the every-domain experiment)
+        "only": {"hts_cr_scores_x5": ("gridworld", "point_maze")},
+        "caption": "HTS-CR, scores x5: the other reading of the paper's \"trained 10 times "
+                   "the amount\", per run of a score's five (every score's phases 5 times "
+                   "longer, the same curricula scored, 46 T a search), run on the grid world "
+                   "and the point maze at 3 seeds as a sensitivity check; not aggregated."},
     "formulations": {
         "title": "Friction formulations (paper Table 2)",
         "rows": [("friction_speed", "Speed"), ("friction_sampling", "Sampling"),
@@ -70,7 +81,11 @@ SEEDS = 5  # a cell's seeds where a table's "seeds" does not say otherwise
 
 
 def seeds(table: str, method: str, domain: str) -> int:
-    """How many seeds (0 .. n-1) ``table`` runs ``method`` on ``domain`` with."""
+    """How many seeds (0 .. n-1) ``table`` runs ``method`` on ``domain`` with (0 off the
+    domains a row runs on ``only``)."""
+    only = TABLES[table].get("only", {}).get(runs_of(method))
+    if only is not None and domain not in only:
+        return 0
     given = TABLES[table].get("seeds") or {}
     return int(given.get((runs_of(method), domain), given.get(domain, SEEDS)))
 
@@ -96,9 +111,10 @@ def comparison_runs(df: pd.DataFrame) -> pd.DataFrame:
     """The runs of the comparison table's methods (the paper's, the teachers, and any
     method no table lists, as the open comparison table takes them): what is aggregated
     across domains. The ablations' variants of friction (its formulations, one worker,
-    noise) are not methods of the comparison, and an HTS-CR method's final run gives way
-    to its best score."""
-    comparison = {m for m, _ in TABLES["sota"]["rows"]}
+    noise) are not methods of the comparison, nor is a row run on some domains ``only``
+    (a sensitivity check); an HTS-CR method's final run gives way to its best score."""
+    partial = {m for t in TABLES.values() for m in t.get("only", {})}
+    comparison = {m for m, _ in TABLES["sota"]["rows"] if runs_of(m) not in partial}
     kept = df[df.method.isin(comparison) | df.method.isin(unlisted(df.method))]
     # an HTS-CR method counts by its best score, the level it reports of itself
     reported = {runs_of(m) for m in kept.method if m.endswith(BEST_SCORE)}

@@ -33,7 +33,7 @@ def sweep_lines(table: str) -> list[str]:
         groups.setdefault(key, []).append(m)
     lines = []
     for key, methods in groups.items():
-        for n in sorted({n for _, n in key}, reverse=True):
+        for n in sorted({n for _, n in key if n}, reverse=True):
             domains = [d for d, k in key if k == n]
             lines.append(f"method={','.join(methods)} domain={','.join(domains)} "
                          f"seed=range(0,{n}) budget={TABLE_BUDGET}")
@@ -54,18 +54,22 @@ def plan_text(table: str) -> str:
 
 def experiment_text(table: str) -> str:
     spec = TABLES[table]
+    # a row run on some domains only is in the table's plan, not in "every domain"
+    methods = [m for m in dict.fromkeys(runs_of(m) for m, _ in spec["rows"])
+               if m not in spec.get("only", {})]
     return "\n".join([
         "# @package _global_",
         f"# {spec['title']}",
         f"# Every row on every domain, seeds 0-{SEEDS - 1} (a reused row's runs are skipped as",
-        "# finished; results/plans/ has the seeds each cell runs). Written by",
+        "# finished; results/plans/ has the seeds each cell runs, and the rows run on some",
+        "# domains only). Written by",
         "# `python -m analysis.plans` from analysis/layout.py (edit that):",
         f"#   python train.py -m +experiment=table_{table} budget={TABLE_BUDGET} {RUN}",
         "hydra:",
         "  sweeper:",
         "    params:",
         f"      domain: {','.join(spec['domains'])}",
-        f"      method: {','.join(dict.fromkeys(runs_of(m) for m, _ in spec['rows']))}",
+        f"      method: {','.join(methods)}",
         f"      seed: range(0,{SEEDS})", ""])
 
 

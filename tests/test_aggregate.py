@@ -78,7 +78,9 @@ def test_the_ablations_variants_are_not_aggregated():
     df = _frame()
     speed = df[df.method == "friction_sampling"].assign(
         method="friction_speed", run=lambda d: d.run + "speed", label="Speed")
-    kept = comparison_runs(pd.concat([df, speed]))
+    # nor is a row run on some domains only (HTS-CR's other reading, a sensitivity check)
+    x5 = df[df.method == "hts_cr"].assign(method="hts_cr_scores_x5", run=lambda d: d.run + "x5")
+    kept = comparison_runs(pd.concat([df, speed, x5]))
     assert set(kept.method) == {"friction_sampling", "uniform", "hts_cr"}
     assert "Speed" not in aggregate_table(kept, "make tables")
     # the aggregate filters them itself, for the table and the profiles alike
