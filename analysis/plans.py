@@ -73,8 +73,36 @@ def experiment_text(table: str) -> str:
         f"      seed: range(0,{SEEDS})", ""])
 
 
+# The grid world at the paper's scale (50 seeds a cell; HTS-CR 50 / 5 = 10 searches, as
+# each of its evaluations averaged 5 runs): the one domain cheap enough here
+PAPER_SCALE = {"domain": "gridworld", "seeds": 50, "hts_cr_seeds": 10}
+
+
+def paper_scale_text() -> str:
+    """Every grid-world cell of the four tables from the tables' seeds to the paper's:
+    one line per seed count, seeds outermost, so that a sweep cut short leaves its cells
+    evenly filled; rows run on some domains ``only`` are left out."""
+    domain = PAPER_SCALE["domain"]
+    methods = [m for t in TABLES for m in swept(t)
+               if domain in TABLES[t]["domains"] and seeds(t, m, domain)
+               and m not in TABLES[t].get("only", {})]
+    groups: dict[tuple, list[str]] = {}
+    for m in methods:
+        table = next(t for t in TABLES if m in swept(t))
+        top = PAPER_SCALE["hts_cr_seeds" if m.startswith("hts_cr") else "seeds"]
+        groups.setdefault((seeds(table, m, domain), top), []).append(m)
+    return "\n".join([
+        f"# The paper's scale on {domain}: every cell of the four tables at "
+        f"{PAPER_SCALE['seeds']} seeds (HTS-CR {PAPER_SCALE['hts_cr_seeds']} searches, the "
+        "paper's 50 / 5)",
+        "# Written by `python -m analysis.plans` from analysis/plans.py and analysis/layout.py.",
+        f"# Each line is one sweep: python train.py -m <line> {RUN}",
+        *(f"seed=range({a},{b}) method={','.join(ms)} domain={domain} budget={TABLE_BUDGET}"
+          for (a, b), ms in groups.items())]) + "\n"
+
+
 def files() -> dict[Path, str]:
-    out = {}
+    out = {REPO / "results" / "plans" / f"{PAPER_SCALE['domain']}_50.txt": paper_scale_text()}
     for table in TABLES:
         out[REPO / "results" / "plans" / f"table_{table}.txt"] = plan_text(table)
         out[REPO / "conf" / "experiment" / f"table_{table}.yaml"] = experiment_text(table)

@@ -223,15 +223,18 @@ def _per_budget(cells: dict[tuple[str, str], Cell]) -> dict[str, float]:
     return {d: sum(w) / len(w) for d, w in walls.items() if w}
 
 
-def _hours_left(cell: Cell, domain: str, per_budget: dict[str, float]) -> tuple[float | None, str]:
-    """The core-hours a cell has left, at the mean wall time of its finished runs, or
-    (marked ``≈``) of its runs of other values scaled to today's env steps, or (marked
-    ``~``) at its domain's mean per budget T times the cell's budgets; ``None`` where
-    none is known."""
+def _hours_left(cell: Cell, domain: str, per_budget: dict[str, float],
+                like: Cell | None = None) -> tuple[float | None, str]:
+    """The core-hours a cell has left, at the mean wall time of its finished runs (or,
+    where it has none, of ``like``'s: the same domain and method in every plan, its other
+    seeds), or (marked ``≈``) of its runs of other values scaled to today's env steps, or
+    (marked ``~``) at its domain's mean per budget T times the cell's budgets; ``None``
+    where none is known."""
     if cell.left == 0:
         return 0.0, ""
-    if cell.wall:
-        return cell.left * sum(cell.wall) / len(cell.wall) / 3600, ""
+    for c in (cell, like):
+        if c is not None and c.wall:
+            return cell.left * sum(c.wall) / len(c.wall) / 3600, ""
     if cell.scaled:
         return cell.left * sum(cell.scaled) / len(cell.scaled) / 3600, "≈"
     if domain in per_budget:
@@ -239,13 +242,16 @@ def _hours_left(cell: Cell, domain: str, per_budget: dict[str, float]) -> tuple[
     return None, ""
 
 
-def summary(cells: dict[tuple[str, str], Cell], per_budget: dict[str, float] | None) -> str:
-    """Runs done of those named and, with ``per_budget``, the core-hours left."""
+def summary(cells: dict[tuple[str, str], Cell], per_budget: dict[str, float] | None,
+            overall: dict[tuple[str, str], Cell] | None = None) -> str:
+    """Runs done of those named and, with ``per_budget``, the core-hours left (a cell
+    with no finished run costed from ``overall``'s, every plan's runs of it)."""
     done = sum(len(c.done) for c in cells.values())
     total = done + sum(len(c.started) + len(c.todo) for c in cells.values())
     text = f"{done} of {total} runs done"
     if per_budget is not None:
-        left = {k: _hours_left(c, k[0], per_budget)[0] for k, c in cells.items()}
+        left = {k: _hours_left(c, k[0], per_budget, (overall or {}).get(k))[0]
+                for k, c in cells.items()}
         unknown = [f"{d}/{m}" for (d, m), h in left.items() if h is None]
         text += (f"; about {sum(h for h in left.values() if h):.0f} core-hours left "
                  "(~: from the domain's finished runs, per budget T; ≈: from the cell's runs "
@@ -262,9 +268,25 @@ def _range(walls: list[float]) -> str:
     return f"{min(walls):.0f}-{max(walls):.0f} s" if walls else "—"
 
 
-def table(cells: dict[tuple[str, str], Cell], per_budget: dict[str, float] | None = None) -> str:
+def _seeds(seeds: list[str]) -> str:
+    """``0,1,2,3,7*,8*,9`` as ``0-3,7-8*,9``: runs of consecutive seeds (of one mark)
+    joined, so that a 45-seed plan reads in a line."""
+    parts: list[list] = []
+    for s in seeds:
+        n, mark = (int(s.rstrip("*")), "*" if s.endswith("*") else "") \
+            if s.rstrip("*").isdigit() else (None, s)
+        if parts and n is not None and parts[-1][2] == mark and parts[-1][1] == n - 1:
+            parts[-1][1] = n
+        else:
+            parts.append([n, n, mark])
+    return ",".join(m if a is None else f"{a}{m}" if a == b else f"{a}-{b}{m}"
+                    for a, b, m in parts) or "—"
+
+
+def table(cells: dict[tuple[str, str], Cell], per_budget: dict[str, float] | None = None,
+          overall: dict[tuple[str, str], Cell] | None = None) -> str:
     """The cells as a markdown table; with ``per_budget`` (a plan's), the core-hours
-    each has left."""
+    each has left (from ``overall``'s runs where the plan has none of a cell)."""
     head = ("| domain | method | done | started | to do | wall time per run | commits |"
             + (" core-hours left |" if per_budget is not None else ""))
     lines = [head, "|" + "---|" * head.count(" |")]
@@ -272,14 +294,14 @@ def table(cells: dict[tuple[str, str], Cell], per_budget: dict[str, float] | Non
         walls = [_range(c.wall)] if c.wall or not c.partial else []
         if c.partial:
             walls.append(f"resumed, last attempt {_range(c.partial)}")
-        row = (f"| {domain} | {method} | {len(c.done)} ({','.join(c.done) or '—'}) | "
-               f"{', '.join(c.started) or '—'} | {','.join(c.todo) or '—'} | {'; '.join(walls)} | "
+        row = (f"| {domain} | {method} | {len(c.done)} ({_seeds(c.done)}) | "
+               f"{', '.join(c.started) or '—'} | {_seeds(c.todo)} | {'; '.join(walls)} | "
                f"{', '.join(sorted(c.commits)) or '—'} |")
         if per_budget is not None:
-            hours, mark = _hours_left(c, domain, per_budget)
+            hours, mark = _hours_left(c, domain, per_budget, (overall or {}).get((domain, method)))
             row += " ? |" if hours is None else f" {mark}{hours:.1f} |"
         lines.append(row)
-    return "\n".join(lines + ["", summary(cells, per_budget)])
+    return "\n".join(lines + ["", summary(cells, per_budget, overall)])
 
 
 def report(plans: list[Path], roots=ROOTS) -> str:
@@ -300,7 +322,7 @@ def report(plans: list[Path], roots=ROOTS) -> str:
         name = p.resolve().relative_to(REPO) if p.resolve().is_relative_to(REPO) else p
         parts += [f"## {p.stem} (`{name}`)\n",
                   table(_cells((rel, scale, states[rel]) for rel, scale, _ in runs[p]),
-                        per_budget) + "\n"]
+                        per_budget, overall) + "\n"]
     parts += ["## All plans\n", summary(overall, per_budget)]
     return "\n".join(parts)
 

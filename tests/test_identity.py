@@ -175,3 +175,10 @@ def test_every_table_row_is_a_named_method_and_the_plans_follow_the_spec():
     assert "method=hts_cr_scores_x5 domain=gridworld,point_maze seed=range(0,3) budget=quick" \
         in sweep_lines("sota")
     assert "hts_cr_scores_x5" not in experiment_text("sota")
+    # the grid world at the paper's scale: every cell from its fifth seed to the 50th, HTS-CR
+    # to its 10th search, seeds outermost; the sensitivity row left out
+    from analysis.plans import paper_scale_text
+    lines = paper_scale_text().splitlines()[3:]
+    assert lines[0].startswith("seed=range(5,50) method=friction_sampling,exponential,")
+    assert "friction_sampling_noise-random domain=gridworld budget=quick" in lines[0]
+    assert lines[1:] == ["seed=range(5,10) method=hts_cr domain=gridworld budget=quick"]

@@ -194,10 +194,18 @@ def test_sweep_status_expands_a_plan_and_costs_what_is_left(tmp_path):
     assert _hours_left(cells["hfo", "friction_sampling"], "hfo", per_budget) == (3 * 200 / 3600, "≈")
     text = report([plan], (outputs, archive))
     assert "| gridworld | hts_cr | 0 (—) | 1 (2 scores, 2.5M steps) | 0,2 | — | — | ~1.1 |" in text
-    assert ("| gridworld | rcg | 2 (1,2) | — | 0 | 200-200 s; resumed, last attempt 20-20 s "
+    assert ("| gridworld | rcg | 2 (1-2) | — | 0 | 200-200 s; resumed, last attempt 20-20 s "
             "| 1234567 | 0.1 |") in text
     assert "3 of 15 runs done" in text and "1 cells with no estimate" in text
     assert "rerun it with replace=true" in text
+    # a plan of more seeds of a cell another plan has run: costed from that plan's runs,
+    # its seeds read as ranges
+    more = tmp_path / "more.txt"
+    more.write_text("seed=range(3,7) method=rcg domain=gridworld budget=quick\n")
+    text = report([plan, more], (outputs, archive))
+    assert "| gridworld | rcg | 0 (—) | — | 3-6 | — | — | 0.2 |" in text   # 4 x 200 s
+    from analysis.status import _seeds
+    assert _seeds(["0", "1", "2", "3", "7*", "8*", "9", "11"]) == "0-3,7-8*,9,11"
 
 
 def test_policy_at_tells_a_policy_that_pushes_one_way_from_a_random_one(tmp_path):
