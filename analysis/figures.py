@@ -19,7 +19,7 @@ import numpy as np  # noqa: E402
 
 from analysis.collect import (CONF, add_runs_argument, default_sources,  # noqa: E402
                               load_for_cli, repo_config)
-from analysis.layout import BEST_SCORE, TABLES  # noqa: E402
+from analysis.layout import BEST_SCORE, TABLES, table_runs  # noqa: E402
 from analysis.stats import curves, final_performance, mean_ci  # noqa: E402
 from analysis.tables import domain_info, resolve, scale_of  # noqa: E402
 from curriculum.noise import make_noise  # noqa: E402
@@ -183,7 +183,7 @@ def main(argv=None) -> list[Path]:
     args.out.mkdir(parents=True, exist_ok=True)
     written = []
     for name, spec in TABLES.items():
-        written += learning_curves(df, name, spec, args.out)
+        written += learning_curves(table_runs(df, name), name, spec, args.out)
     written += performance_profiles(df, args.out)
     written += figure5_noise(args.out)
     written += figure2_progressions(args.out)

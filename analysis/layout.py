@@ -7,9 +7,15 @@ label), its domains and seeds, and which runs make up the comparison. Read by
 
 from __future__ import annotations
 
+import functools
+from pathlib import Path
+
 import pandas as pd
+from omegaconf import OmegaConf
 
 from analysis.paper_values import DOMAINS
+
+CONF = Path(__file__).resolve().parents[1] / "conf"
 
 # An HTS-CR method's runs give two rows: its final run (the method's name) and its
 # search's best score, the level HTS-CR reports of itself (the name and this suffix; a
@@ -22,7 +28,7 @@ def runs_of(row: str) -> str:
     return row[:-len(BEST_SCORE)] if row.endswith(BEST_SCORE) else row
 
 
-# The paper's four tables: their rows (named methods; a label of None takes the method's
+# The paper's four tables (and one beyond it): their rows (named methods; a label of None takes the method's
 # title from the config files), the paper's domains, and the seeds per domain where not
 # SEEDS (a domain name, or (method, domain), as the key). A row that an earlier table
 # lists is that table's run, reused. Domain labels and units come from the domains'
@@ -76,6 +82,20 @@ TABLES = {
                  ("friction_sampling_noise-global", "Long (global) noise"),
                  ("friction_sampling_noise-random", "Random noise")],
         "domains": DOMAINS, "groups": None, "seeds": {"ant_maze": 3}},
+    "ant_plateau": {
+        "title": "The ant at its plateau budget (beyond the paper): Table 5's methods "
+                 "trained to the length at which Uniform's calibration plateaus",
+        "rows": [("friction_sampling", None), ("exponential", None), ("rcg", None),
+                 ("uniform", None)],
+        "domains": ["ant_maze"], "groups": None, "seeds": {"ant_maze": 3},
+        # its runs: the rows' methods at this budget (their own folders, <method>_plateau);
+        # the paper's values beside them: its Table 5's
+        "budget": "plateau", "paper": "sota",
+        "caption": "Trained for `domain.budgets.plateau` env steps (`budget=plateau`), the "
+                   "length at which Uniform's budget calibration plateaus or its cap "
+                   "(`results/calibration/budgets.txt`); Table 5's ant cells stay at the "
+                   "quick budget. HTS-CR at this budget (its search is 10 T) is out of "
+                   "reach here."},
 }
 SEEDS = 5  # a cell's seeds where a table's "seeds" does not say otherwise
 
@@ -90,20 +110,49 @@ def seeds(table: str, method: str, domain: str) -> int:
     return int(given.get((runs_of(method), domain), given.get(domain, SEEDS)))
 
 
+TABLE_BUDGET = "quick"  # the budget a table is run at where it names none
+
+
+def budget(table: str) -> str:
+    return TABLES[table].get("budget", TABLE_BUDGET)
+
+
+@functools.lru_cache(maxsize=None)
+def _budget_suffix(name: str) -> str:
+    return str(OmegaConf.load(CONF / "budget" / f"{name}.yaml").get("folder_suffix") or "")
+
+
+def folder_suffix(table: str) -> str:
+    """What the table's budget appends to its runs' method folders (``conf/budget/``)."""
+    return _budget_suffix(budget(table))
+
+
 def swept(table: str) -> list[str]:
-    """The methods whose runs ``table`` sweeps: its rows that no earlier table lists
-    (those are the earlier table's runs, reused), each once (a best-score row is its
-    HTS-CR method's runs)."""
+    """The methods whose runs ``table`` sweeps: its rows that no earlier table of its
+    budget lists (those are the earlier table's runs, reused), each once (a best-score
+    row is its HTS-CR method's runs)."""
     names = list(TABLES)
-    earlier = {runs_of(m) for t in names[:names.index(table)] for m, _ in TABLES[t]["rows"]}
+    earlier = {runs_of(m) for t in names[:names.index(table)] if budget(t) == budget(table)
+               for m, _ in TABLES[t]["rows"]}
     own = dict.fromkeys(runs_of(m) for m, _ in TABLES[table]["rows"])
     return [m for m in own if m not in earlier]
 
 
+def table_runs(df: pd.DataFrame, table: str) -> pd.DataFrame:
+    """The runs ``table`` reads: all of them, or for a table at a budget with a folder
+    suffix, its rows' runs at that budget under the rows' own names."""
+    suffix = folder_suffix(table)
+    if not suffix:
+        return df
+    rows = {f"{runs_of(m)}{suffix}" for m, _ in TABLES[table]["rows"]}
+    own = df[df.method.isin(rows)]
+    return own.assign(method=own.method.str.slice(stop=-len(suffix)))
+
+
 def unlisted(methods) -> list:
-    """The methods (of some runs) that no table lists as a row: they join the open
-    comparison table after its own rows."""
-    listed = {m for t in TABLES.values() for m, _ in t["rows"]}
+    """The methods (of some runs) that no table lists as a row (at its budget): they join
+    the open comparison table after its own rows."""
+    listed = {f"{m}{folder_suffix(t)}" for t, spec in TABLES.items() for m, _ in spec["rows"]}
     return sorted(set(methods) - listed)
 
 

@@ -16,9 +16,8 @@ import argparse
 import sys
 from pathlib import Path
 
-from analysis.layout import SEEDS, TABLES, runs_of, seeds, swept
+from analysis.layout import SEEDS, TABLE_BUDGET, TABLES, budget, runs_of, seeds, swept
 
-TABLE_BUDGET = "quick"  # the budget the tables are run at
 REPO = Path(__file__).resolve().parents[1]
 RUN = "progress_bar=false hydra/launcher=joblib hydra.launcher.n_jobs=2"
 
@@ -36,7 +35,7 @@ def sweep_lines(table: str) -> list[str]:
         for n in sorted({n for _, n in key if n}, reverse=True):
             domains = [d for d, k in key if k == n]
             lines.append(f"method={','.join(methods)} domain={','.join(domains)} "
-                         f"seed=range(0,{n}) budget={TABLE_BUDGET}")
+                         f"seed=range(0,{n}) budget={budget(table)}")
     return lines
 
 
@@ -64,7 +63,7 @@ def experiment_text(table: str) -> str:
         "# finished; results/plans/ has the seeds each cell runs, and the rows run on some",
         "# domains only). Written by",
         "# `python -m analysis.plans` from analysis/layout.py (edit that):",
-        f"#   python train.py -m +experiment=table_{table} budget={TABLE_BUDGET} {RUN}",
+        f"#   python train.py -m +experiment=table_{table} budget={budget(table)} {RUN}",
         "hydra:",
         "  sweeper:",
         "    params:",
@@ -83,12 +82,12 @@ def paper_scale_text() -> str:
     one line per seed count, seeds outermost, so that a sweep cut short leaves its cells
     evenly filled; rows run on some domains ``only`` are left out."""
     domain = PAPER_SCALE["domain"]
-    methods = [m for t in TABLES for m in swept(t)
+    methods = [m for t in TABLES if budget(t) == TABLE_BUDGET for m in swept(t)
                if domain in TABLES[t]["domains"] and seeds(t, m, domain)
                and m not in TABLES[t].get("only", {})]
     groups: dict[tuple, list[str]] = {}
     for m in methods:
-        table = next(t for t in TABLES if m in swept(t))
+        table = next(t for t in TABLES if budget(t) == TABLE_BUDGET and m in swept(t))
         top = PAPER_SCALE["hts_cr_seeds" if m.startswith("hts_cr") else "seeds"]
         groups.setdefault((seeds(table, m, domain), top), []).append(m)
     return "\n".join([

@@ -13,8 +13,9 @@ winning) and composed, so a method that does not apply to a domain (RCG on HFO) 
 out as the sweep skips it. Per domain and method it prints the runs done, started (a
 folder that has not finished: its last checkpoint's step, or the scores an HTS-CR search
 has finished) and to do, with the core-hours left at the mean wall time of the cell's
-finished runs, or (``~``) at its domain's mean wall time per budget T where none has
-finished (``?`` where the domain has no finished run). A seed marked ``*`` has a folder
+finished runs (or of the same cell's runs in the other plans), or (``~``) at its domain's
+mean wall time per env step times its steps where none has finished (``?`` where the
+domain has no finished run, or the budget gives the domain no steps yet). A seed marked ``*`` has a folder
 of a run that trained with other values (a budget changed since): it is to do again, with
 ``replace=true`` on the sweep's line to move the old run aside, costed (``≈``) at that
 run's wall time scaled to today's env steps until one at today's values finishes. A
@@ -52,6 +53,7 @@ class Cell:
     commits: set[str] = field(default_factory=set)
     left: float = 0.0          # the fraction of a run still to train, summed over seeds
     scale: float = 1.0         # a run's env steps in budgets T (HTS-CR: its 10 T)
+    steps: float | None = None  # its budget T in env steps (None: the budget gives none)
 
 
 def plan_lines(path: Path) -> list[list[str]]:
@@ -191,45 +193,55 @@ def _add(cell: Cell, seed: str, kind: str, meta: dict | None, folder: Path | Non
             cell.scaled.append(meta["wall_seconds"])
 
 
+def _steps(cfg) -> float | None:
+    """A run's budget T in env steps; ``None`` where its budget gives the domain none."""
+    try:
+        return float(cfg.total_steps) if cfg.total_steps is not None else None
+    except Exception:   # (omegaconf: the domain has no such budget)
+        return None
+
+
 def _cells(entries) -> dict[tuple[str, str], Cell]:
     """Per (domain, method), the runs of ``entries``: (folder below ``outputs/``, budgets
-    T of a run, :func:`state`)."""
+    T of a run, T in env steps, :func:`state`)."""
     cells: dict[tuple[str, str], Cell] = defaultdict(Cell)
-    for rel, scale, where in entries:
+    for rel, scale, steps, where in entries:
         cell = cells[rel.parts[0], rel.parts[1]]
-        cell.scale = scale
+        cell.scale, cell.steps = scale, steps
         _add(cell, rel.parts[2].split("=", 1)[1], *where)
     return dict(cells)
 
 
 def status(plans: list[Path], roots=ROOTS) -> dict[tuple[str, str], Cell]:
     """Per (domain, method) of the plans, where its runs stand."""
-    return _cells((rel, scale, state(rel, roots, cfg))
+    return _cells((rel, scale, _steps(cfg), state(rel, roots, cfg))
                   for rel, not_applicable, scale, cfg in planned(plans) if not_applicable is None)
 
 
 def found(roots=ROOTS) -> dict[tuple[str, str], Cell]:
     """Per (domain, method), every run folder under the roots."""
     rels = sorted({f.relative_to(root) for root in roots for f in run_folders(root)})
-    return _cells((rel, 1.0, state(rel, roots)) for rel in rels)
+    return _cells((rel, 1.0, None, state(rel, roots)) for rel in rels)
 
 
-def _per_budget(cells: dict[tuple[str, str], Cell]) -> dict[str, float]:
-    """Per domain, the mean wall time of its finished runs per budget T (an HTS-CR run
-    counts its 10 T)."""
+def _per_step(cells: dict[tuple[str, str], Cell]) -> dict[str, float]:
+    """Per domain, the mean wall time of its finished runs per env step (an HTS-CR run
+    counts its 10 T), so that a budget no run has finished yet is costed from the
+    others' throughput."""
     walls = defaultdict(list)
     for (domain, _), c in cells.items():
-        walls[domain] += [w / c.scale for w in c.wall]
+        if c.steps:
+            walls[domain] += [w / (c.scale * c.steps) for w in c.wall]
     return {d: sum(w) / len(w) for d, w in walls.items() if w}
 
 
-def _hours_left(cell: Cell, domain: str, per_budget: dict[str, float],
+def _hours_left(cell: Cell, domain: str, per_step: dict[str, float],
                 like: Cell | None = None) -> tuple[float | None, str]:
     """The core-hours a cell has left, at the mean wall time of its finished runs (or,
     where it has none, of ``like``'s: the same domain and method in every plan, its other
     seeds), or (marked ``≈``) of its runs of other values scaled to today's env steps, or
-    (marked ``~``) at its domain's mean per budget T times the cell's budgets; ``None``
-    where none is known."""
+    (marked ``~``) at its domain's mean per env step times the cell's steps; ``None``
+    where none is known (a budget the domain gives no steps)."""
     if cell.left == 0:
         return 0.0, ""
     for c in (cell, like):
@@ -237,24 +249,24 @@ def _hours_left(cell: Cell, domain: str, per_budget: dict[str, float],
             return cell.left * sum(c.wall) / len(c.wall) / 3600, ""
     if cell.scaled:
         return cell.left * sum(cell.scaled) / len(cell.scaled) / 3600, "≈"
-    if domain in per_budget:
-        return cell.left * per_budget[domain] * cell.scale / 3600, "~"
+    if domain in per_step and cell.steps:
+        return cell.left * per_step[domain] * cell.scale * cell.steps / 3600, "~"
     return None, ""
 
 
-def summary(cells: dict[tuple[str, str], Cell], per_budget: dict[str, float] | None,
+def summary(cells: dict[tuple[str, str], Cell], per_step: dict[str, float] | None,
             overall: dict[tuple[str, str], Cell] | None = None) -> str:
-    """Runs done of those named and, with ``per_budget``, the core-hours left (a cell
+    """Runs done of those named and, with ``per_step``, the core-hours left (a cell
     with no finished run costed from ``overall``'s, every plan's runs of it)."""
     done = sum(len(c.done) for c in cells.values())
     total = done + sum(len(c.started) + len(c.todo) for c in cells.values())
     text = f"{done} of {total} runs done"
-    if per_budget is not None:
-        left = {k: _hours_left(c, k[0], per_budget, (overall or {}).get(k))[0]
+    if per_step is not None:
+        left = {k: _hours_left(c, k[0], per_step, (overall or {}).get(k))[0]
                 for k, c in cells.items()}
         unknown = [f"{d}/{m}" for (d, m), h in left.items() if h is None]
         text += (f"; about {sum(h for h in left.values() if h):.0f} core-hours left "
-                 "(~: from the domain's finished runs, per budget T; ≈: from the cell's runs "
+                 "(~: from the domain's finished runs, per env step; ≈: from the cell's runs "
                  "of other values, scaled to today's steps)")
         if unknown:
             text += f", and {len(unknown)} cells with no estimate ({', '.join(unknown)})"
@@ -283,12 +295,12 @@ def _seeds(seeds: list[str]) -> str:
                     for a, b, m in parts) or "—"
 
 
-def table(cells: dict[tuple[str, str], Cell], per_budget: dict[str, float] | None = None,
+def table(cells: dict[tuple[str, str], Cell], per_step: dict[str, float] | None = None,
           overall: dict[tuple[str, str], Cell] | None = None) -> str:
-    """The cells as a markdown table; with ``per_budget`` (a plan's), the core-hours
+    """The cells as a markdown table; with ``per_step`` (a plan's), the core-hours
     each has left (from ``overall``'s runs where the plan has none of a cell)."""
     head = ("| domain | method | done | started | to do | wall time per run | commits |"
-            + (" core-hours left |" if per_budget is not None else ""))
+            + (" core-hours left |" if per_step is not None else ""))
     lines = [head, "|" + "---|" * head.count(" |")]
     for (domain, method), c in sorted(cells.items()):
         walls = [_range(c.wall)] if c.wall or not c.partial else []
@@ -297,23 +309,23 @@ def table(cells: dict[tuple[str, str], Cell], per_budget: dict[str, float] | Non
         row = (f"| {domain} | {method} | {len(c.done)} ({_seeds(c.done)}) | "
                f"{', '.join(c.started) or '—'} | {_seeds(c.todo)} | {'; '.join(walls)} | "
                f"{', '.join(sorted(c.commits)) or '—'} |")
-        if per_budget is not None:
-            hours, mark = _hours_left(c, domain, per_budget, (overall or {}).get((domain, method)))
+        if per_step is not None:
+            hours, mark = _hours_left(c, domain, per_step, (overall or {}).get((domain, method)))
             row += " ? |" if hours is None else f" {mark}{hours:.1f} |"
         lines.append(row)
-    return "\n".join(lines + ["", summary(cells, per_budget, overall)])
+    return "\n".join(lines + ["", summary(cells, per_step, overall)])
 
 
 def report(plans: list[Path], roots=ROOTS) -> str:
     """Every plan's table, then all of them together (a run two plans name counts
-    once). A domain's cost per budget comes from every plan's finished runs, so an
-    ablation's new cells are costed from the comparison's."""
+    once). A domain's cost per env step comes from every plan's finished runs, so an
+    ablation's new cells, or a cell at a new budget, are costed from the comparison's."""
     runs = {p: [(rel, scale, cfg) for rel, not_applicable, scale, cfg in planned([p])
                 if not_applicable is None] for p in plans}
     unique = {rel: (scale, cfg) for r in runs.values() for rel, scale, cfg in r}
     states = {rel: state(rel, roots, cfg) for rel, (_, cfg) in unique.items()}  # read once
-    overall = _cells((rel, scale, states[rel]) for rel, (scale, _) in unique.items())
-    per_budget = _per_budget(overall)
+    overall = _cells((rel, scale, _steps(cfg), states[rel]) for rel, (scale, cfg) in unique.items())
+    per_step = _per_step(overall)
     parts = ["# Where the sweeps stand\n",
              f"Written by `make status` (`analysis/status.py`) at {now()} from the run "
              "folders under `outputs/` and `results/runs/`; each plan file holds its sweep "
@@ -321,9 +333,9 @@ def report(plans: list[Path], roots=ROOTS) -> str:
     for p in plans:
         name = p.resolve().relative_to(REPO) if p.resolve().is_relative_to(REPO) else p
         parts += [f"## {p.stem} (`{name}`)\n",
-                  table(_cells((rel, scale, states[rel]) for rel, scale, _ in runs[p]),
-                        per_budget, overall) + "\n"]
-    parts += ["## All plans\n", summary(overall, per_budget)]
+                  table(_cells((rel, scale, _steps(cfg), states[rel]) for rel, scale, cfg in runs[p]),
+                        per_step, overall) + "\n"]
+    parts += ["## All plans\n", summary(overall, per_step)]
     return "\n".join(parts)
 
 

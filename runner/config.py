@@ -97,6 +97,16 @@ def validate(cfg: DictConfig) -> Setup:
         raise ConfigError(f"config error: domain.entry_point: {e}") from None
     if cfg.domain.name not in DOMAINS:
         _fail("domain.name", cfg.domain.name, sorted(DOMAINS))
+    budgets = cfg.domain.get("budgets") or {}
+    try:
+        steps = cfg.total_steps   # the budget's steps, unless given on the command line
+    except Exception:             # (omegaconf: the domain has no such budget)
+        steps = None
+    if steps is None:
+        raise ConfigError(f"config error: budget={cfg.budget.name}: domain {cfg.domain.name} "
+                          f"gives it no steps (domain.budgets.{cfg.budget.name}; its budgets: "
+                          f"{', '.join(k for k, v in budgets.items() if v is not None)}); "
+                          "or give total_steps=<n>")
     for key in ("total_steps", "workers", "eval_episodes"):
         v = cfg[key]
         if not isinstance(v, int) or isinstance(v, bool) or v < 1:

@@ -175,6 +175,28 @@ def test_golden_sota_table(tmp_path):
     assert r"\textbf{" in tex and r"$\pm$" in tex and "n/a" in tex
 
 
+def test_a_table_at_another_budget_reads_its_own_runs_and_only_it(tmp_path):
+    """The ant at its plateau budget: runs in <method>_plateau fill that table under the
+    rows' names, beside the paper's Table 5 values; Table 5 and the aggregate keep the
+    quick budget's runs."""
+    from analysis.layout import comparison_runs, table_runs, unlisted
+    for seed in range(2):
+        fake_run(tmp_path, "ant_maze", "friction_sampling", seed, [0.0, 0.2, 0.3])
+        fake_run(tmp_path, "ant_maze", "friction_sampling_plateau", seed, [0.0, 0.5, 0.7 + 0.1 * seed])
+    df, skipped = collect(tmp_path)
+    assert skipped == [] and unlisted(df.method) == []
+    assert set(table_runs(df, "ant_plateau").method) == {"friction_sampling"}
+    assert set(comparison_runs(df).method) == {"friction_sampling"}
+    assert comparison_runs(df).run.str.contains("_plateau").sum() == 0
+    tables.write_tables(df, skipped, tmp_path / "out", "make tables")
+    plateau = (tmp_path / "out/tables/ant_plateau.md").read_text()
+    assert "| Friction-based (sampling) | **75.0 ± 63.5** (2) |" in plateau
+    assert "| Friction-based (sampling) | **95.1 ± 1.4** |" in plateau   # the paper's Table 5 ant
+    sota = (tmp_path / "out/tables/sota.md").read_text()
+    assert "| Friction-based (sampling) | — | — | — | **30.0 ± 0.0** (2) |" in sota
+    assert "plateau" not in sota.split("## The paper")[0].split("## This reproduction")[1]
+
+
 def test_bad_run_folders_are_reported_by_name_and_skipped(tmp_path):
     synthetic(tmp_path)
     half = fake_run(tmp_path, "point_maze", "rcg", 0, [0.1, 0.2], baseline="rcg")
@@ -249,8 +271,9 @@ def test_the_committed_runs_csv_rebuilds_the_same_tables(tmp_path):
         if t != "aggregate":
             assert (tmp_path / f"a/tables/{t}.tex").read_text() == \
                 (tmp_path / f"b/tables/{t}.tex").read_text()
-    # four tables' curves, the performance profiles, Figures 2 and 5; png and pdf each
-    assert len(figures.main(["--runs", str(csv), "--out", str(tmp_path / "fig")])) == 14
+    # five tables' curves (the four and the ant at its plateau budget), the performance
+    # profiles, Figures 2 and 5; png and pdf each
+    assert len(figures.main(["--runs", str(csv), "--out", str(tmp_path / "fig")])) == 16
 
 
 @pytest.mark.parametrize("source", ["missing", "empty", "not_runs.csv"])

@@ -135,7 +135,7 @@ def test_bench_eval_times_one_evaluation_and_a_whole_run_both_ways(capsys):
 
 def test_sweep_status_expands_a_plan_and_costs_what_is_left(tmp_path):
     import json
-    from analysis.status import _hours_left, _per_budget, report, status
+    from analysis.status import _hours_left, _per_step, report, status
 
     def meta(root, rel, **kw):
         (root / rel).mkdir(parents=True)
@@ -184,11 +184,11 @@ def test_sweep_status_expands_a_plan_and_costs_what_is_left(tmp_path):
     assert (rcg.done, rcg.todo, hts.todo, hts.scale) == (["1", "2"], ["0"], ["0", "2"], 10.0)
     assert (rcg.wall, rcg.partial) == ([200.0], [20.0])
     assert hts.started == ["1 (2 scores, 2.5M steps)"]  # a quarter of its 10 T
-    per_budget = _per_budget(cells)
-    assert per_budget == {"gridworld": 150.0}
+    per_budget = _per_step(cells)   # the grid world's quick budget: 500k steps
+    assert per_budget == {"gridworld": pytest.approx(150.0 / 500_000)}
     assert _hours_left(fs, "gridworld", per_budget) == (1.75 * 100 / 3600, "")
     assert _hours_left(rcg, "gridworld", per_budget) == (200 / 3600, "")
-    assert _hours_left(hts, "gridworld", per_budget) == (2.75 * 10 * 150 / 3600, "~")
+    assert _hours_left(hts, "gridworld", per_budget) == (pytest.approx(2.75 * 10 * 150 / 3600), "~")
     assert _hours_left(cells["hfo", "hts_cr"], "hfo", per_budget) == (None, "")
     assert cells["hfo", "friction_sampling"].todo == ["0*", "1", "2"]
     assert _hours_left(cells["hfo", "friction_sampling"], "hfo", per_budget) == (3 * 200 / 3600, "≈")
@@ -204,6 +204,14 @@ def test_sweep_status_expands_a_plan_and_costs_what_is_left(tmp_path):
     more.write_text("seed=range(3,7) method=rcg domain=gridworld budget=quick\n")
     text = report([plan, more], (outputs, archive))
     assert "| gridworld | rcg | 0 (—) | — | 3-6 | — | — | 0.2 |" in text   # 4 x 200 s
+    # a budget no run has finished yet: costed at the domain's throughput per env step;
+    # one that gives the domain no steps yet (the ant's plateau before its calibration): ?
+    more.write_text("method=uniform domain=gridworld seed=0 budget=long\n"
+                    "method=uniform domain=ant_maze seed=0 budget=plateau\n")
+    text = report([plan, more], (outputs, archive))
+    long_steps = compose_all([["domain=gridworld", "budget=long"]])[0].total_steps
+    assert f"| gridworld | uniform_long | 0 (—) | — | 0 | — | — | ~{150 * long_steps / 500_000 / 3600:.1f} |" in text
+    assert "| ant_maze | uniform_plateau | 0 (—) | — | 0 | — | — | ? |" in text
     from analysis.status import _seeds
     assert _seeds(["0", "1", "2", "3", "7*", "8*", "9", "11"]) == "0-3,7-8*,9,11"
 

@@ -184,6 +184,8 @@ def test_interrupted_run_resumes_without_gaps_or_duplicates(compose_cfg, tmp_pat
     ("+progresion=friction",
      "config error: 'progresion' is not a key of the config; did you mean 'progression'? "
      "(a group is chosen without +: progression=friction)"),
+    ("budget=plateau", "config error: budget=plateau: domain gridworld gives it no steps "
+     "(domain.budgets.plateau; its budgets: smoke, quick, long); or give total_steps=<n>"),
     ("progression.name=cosine",
      "config error: progression.name='cosine' is invalid; allowed: ['alp_gmm', "
      "'exponential', 'friction', 'linear', 'none', 'plr', 'schedule', 'spdl', 'uniform']"),

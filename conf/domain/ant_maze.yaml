@@ -27,6 +27,8 @@ budgets:                      # total env steps per run, by budget (conf/budget/
   quick: 3850000              # env steps: the calibration rule (docs/design.md, "Budgets";
                                 # results/calibration/budgets.txt)
   long: 10000000
+  plateau: null               # the calibration's plateau (or its 12M cap), once it has run
+                                # (results/plans/calibrations.md; budget=plateau)
 ppo: {}                       # overrides of conf/ppo/ppo.yaml for this domain
 rcg:
   episode_length: 2000          # the cap: iterations are sized as if every episode ran to it
