@@ -28,12 +28,15 @@ def runs_of(row: str) -> str:
     return row[:-len(BEST_SCORE)] if row.endswith(BEST_SCORE) else row
 
 
-# The paper's four tables (and one beyond it): their rows (named methods; a label of None takes the method's
-# title from the config files), the paper's domains, and the seeds per domain where not
-# SEEDS (a domain name, or (method, domain), as the key). A row that an earlier table
-# lists is that table's run, reused. Domain labels and units come from the domains'
-# config (``domain.table``). Methods and domains of the runs that no table lists join the
-# comparison table ("sota") after the paper's.
+# The paper's four tables (and one beyond it): their rows (named methods; a label of
+# None takes the method's title from the config files), the paper's domains, and the
+# seeds per domain where not SEEDS (a domain name, or (method, domain), as the key). A
+# row that an earlier table of the same budget lists is that table's run, reused. Domain
+# labels and units come from the domains' config (``domain.table``). Methods and domains
+# of the runs that no table lists join the comparison table ("sota") after the paper's.
+# Optional keys: ``only`` (a row run on those domains alone, not aggregated), ``budget``
+# (a table's runs at another budget, in their own folders) and ``paper`` (the table whose
+# paper values it sits beside).
 TABLES = {
     "sota": {
         "title": "Comparison with the state of the art (paper Table 5), plus two teachers "

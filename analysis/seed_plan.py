@@ -24,7 +24,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from analysis.claims import BEATS, NOT_SEPARABLE, NOT_SHOWN, OPEN, Cells, decide, needed
+from analysis.claims import BEATS, NOT_SEPARABLE, NOT_SHOWN, OPEN, decide, needed
 from analysis.collect import add_runs_argument, default_sources, load_for_cli
 from analysis.layout import TABLES, runs_of, seeds
 from analysis.stats import order, welch

@@ -15,8 +15,8 @@ folder that has not finished: its last checkpoint's step, or the scores an HTS-C
 has finished) and to do, with the core-hours left at the mean wall time of the cell's
 finished runs (or of the same cell's runs in the other plans), or (``~``) at its domain's
 mean wall time per env step times its steps where none has finished (``?`` where the
-domain has no finished run, or the budget gives the domain no steps yet). A seed marked ``*`` has a folder
-of a run that trained with other values (a budget changed since): it is to do again, with
+domain has no finished run, or the budget gives the domain no steps yet). A seed marked
+``*`` has a folder of a run that trained with other values (a budget changed since): it is to do again, with
 ``replace=true`` on the sweep's line to move the old run aside, costed (``≈``) at that
 run's wall time scaled to today's env steps until one at today's values finishes. A
 run's wall time is every attempt's up to its last checkpoint (``runner.folder.record_wall``); a run resumed under
@@ -333,7 +333,8 @@ def report(plans: list[Path], roots=ROOTS) -> str:
     for p in plans:
         name = p.resolve().relative_to(REPO) if p.resolve().is_relative_to(REPO) else p
         parts += [f"## {p.stem} (`{name}`)\n",
-                  table(_cells((rel, scale, _steps(cfg), states[rel]) for rel, scale, cfg in runs[p]),
+                  table(_cells((rel, scale, _steps(cfg), states[rel])
+                               for rel, scale, cfg in runs[p]),
                         per_step, overall) + "\n"]
     parts += ["## All plans\n", summary(overall, per_step)]
     return "\n".join(parts)

@@ -182,7 +182,8 @@ def test_a_table_at_another_budget_reads_its_own_runs_and_only_it(tmp_path):
     from analysis.layout import comparison_runs, table_runs, unlisted
     for seed in range(2):
         fake_run(tmp_path, "ant_maze", "friction_sampling", seed, [0.0, 0.2, 0.3])
-        fake_run(tmp_path, "ant_maze", "friction_sampling_plateau", seed, [0.0, 0.5, 0.7 + 0.1 * seed])
+        fake_run(tmp_path, "ant_maze", "friction_sampling_plateau", seed,
+                 [0.0, 0.5, 0.7 + 0.1 * seed])
     df, skipped = collect(tmp_path)
     assert skipped == [] and unlisted(df.method) == []
     assert set(table_runs(df, "ant_plateau").method) == {"friction_sampling"}

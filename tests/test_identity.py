@@ -171,7 +171,8 @@ def test_every_table_row_is_a_named_method_and_the_plans_follow_the_spec():
     # the every-domain experiment
     from analysis.layout import seeds
     from analysis.plans import experiment_text, sweep_lines
-    assert [seeds("sota", "hts_cr_scores_x5_best_score", d) for d in ("gridworld", "ant_maze")] == [3, 0]
+    assert [seeds("sota", "hts_cr_scores_x5_best_score", d)
+            for d in ("gridworld", "ant_maze")] == [3, 0]
     assert "method=hts_cr_scores_x5 domain=gridworld,point_maze seed=range(0,3) budget=quick" \
         in sweep_lines("sota")
     assert "hts_cr_scores_x5" not in experiment_text("sota")

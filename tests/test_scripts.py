@@ -109,7 +109,8 @@ def test_compare_tables_names_each_changed_cell_with_old_and_new(tmp_path, capsy
     from scripts.compare_tables import main
     old, new = tmp_path / "old", tmp_path / "new"
     old.mkdir(), new.mkdir()
-    head = "# T\n\nGenerated from 3 runs.\n\n## This reproduction\n\n| Method | A | B |\n|---|---|---|\n"
+    head = ("# T\n\nGenerated from 3 runs.\n\n## This reproduction\n\n"
+            "| Method | A | B |\n|---|---|---|\n")
     (old / "t.md").write_text(head + "| x | 1.0 | 2.0 |\n| y | 3.0 | 4.0 |\n")
     (new / "t.md").write_text(head.replace("3 runs", "4 runs")
                               + "| x | 1.0 | 2.5 |\n| z | 5.0 | 6.0 |\n")
@@ -210,7 +211,8 @@ def test_sweep_status_expands_a_plan_and_costs_what_is_left(tmp_path):
                     "method=uniform domain=ant_maze seed=0 budget=plateau\n")
     text = report([plan, more], (outputs, archive))
     long_steps = compose_all([["domain=gridworld", "budget=long"]])[0].total_steps
-    assert f"| gridworld | uniform_long | 0 (—) | — | 0 | — | — | ~{150 * long_steps / 500_000 / 3600:.1f} |" in text
+    hours = 150 * long_steps / 500_000 / 3600
+    assert f"| gridworld | uniform_long | 0 (—) | — | 0 | — | — | ~{hours:.1f} |" in text
     assert "| ant_maze | uniform_plateau | 0 (—) | — | 0 | — | — | ? |" in text
     from analysis.status import _seeds
     assert _seeds(["0", "1", "2", "3", "7*", "8*", "9", "11"]) == "0-3,7-8*,9,11"
