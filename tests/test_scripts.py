@@ -105,6 +105,21 @@ def test_compare_groups_prints_each_groups_statistics(tmp_path, capsys):
     assert "per_worker/seed=101: not finished (status 'running')" in out
 
 
+def test_seed_groups_sets_a_cells_later_seeds_beside_its_first(tmp_path, capsys):
+    from scripts.seed_groups import main
+    from tests.test_analysis import fake_run
+    for seed, peak in [(0, 0.6), (1, 0.8), (2, 0.3), (3, 0.1)]:
+        fake_run(tmp_path, "point_maze", "friction_sampling", seed, [0.0, peak, peak / 2])
+    (r,) = main([str(tmp_path / "point_maze/friction_sampling"), "--split", "2",
+                 "--out", str(tmp_path / "seeds.png")])
+    assert r["bests"] == {0: 0.6, 1: 0.8, 2: 0.3, 3: 0.1}
+    assert r["first"][0] == pytest.approx(0.7) and r["rest"][0] == pytest.approx(0.2)
+    assert r["all"][2] == 4 and r["difference"][0] == pytest.approx(-0.5)
+    out = capsys.readouterr().out
+    assert "first (2 seeds): 0.7 ± " in out and "rest - first, per-seed bests: -0.5 [" in out
+    assert (tmp_path / "seeds.png").stat().st_size > 0
+
+
 def test_compare_tables_names_each_changed_cell_with_old_and_new(tmp_path, capsys):
     from scripts.compare_tables import main
     old, new = tmp_path / "old", tmp_path / "new"
