@@ -24,16 +24,24 @@ domain:
   friction:
     min_interval: 20
   calibration:
-    steps: 1000000
+    steps: 500000
+    cap: 4000000
     eval_every: 10000
   budgets:
     smoke: 2048
-    quick: 1000000
-    paper: 1000000
+    quick: 500000
+    long: 1000000
   ppo: {}
   rcg:
     episode_length: 50
     walk_action_repeat: 1
+  plr:
+    worker:
+      buffer_size: 468
+      min_fill: 234
+    shared:
+      buffer_size: 1000
+      min_fill: 500
 progression:
   name: friction
   formulation: sampling
@@ -49,9 +57,10 @@ noise:
   sigma: 1.0
 budget:
   name: quick
+  folder_suffix: ''
   eval_every: null
   evals: 20
-algo:
+ppo:
   learning_rate: 0.00025
   n_steps: 256
   batch_size: 256
@@ -68,16 +77,18 @@ algo:
   activation: tanh
   features_extractor: null
   normalize_reward: true
+schema: 2
 seed: 2
 workers: 4
 vec_env: dummy
-total_steps: 1000000
+total_steps: 500000
 eval_every: null
 eval_episodes: 50
 checkpoint_every: null
 eval_from: null
 progress_bar: false
 torch_threads: 1
-replace: false
+torch_mkldnn: true
+replace: true
 method: friction_sampling_noise-global
 out_dir: outputs/gridworld/friction_sampling_noise-global/seed=2
