@@ -91,6 +91,14 @@ def expand(overrides: list[str]) -> list[list[str]]:
     return [fixed + list(combo) for combo in itertools.product(*axes)]
 
 
+def budgets_of(cfg) -> float:
+    """A run's env steps in budgets T: 1, or HTS-CR's search and final run, its
+    ``budget_multiplier`` with the search's share times ``score_scale`` (46 T at 10 and
+    5), as ``runner.hts_cr`` spends them."""
+    m = float(OmegaConf.select(cfg, "baseline.budget_multiplier") or 1)
+    return 1 + float(OmegaConf.select(cfg, "baseline.score_scale") or 1) * (m - 1)
+
+
 def planned(plans: list[Path]) -> list[tuple[Path, str | None, float, object]]:
     """Every run the plans name, once: its folder below ``outputs/``, why its method
     does not apply to its domain (``None`` where it does; the sweep skips it otherwise),
@@ -103,8 +111,7 @@ def planned(plans: list[Path]) -> list[tuple[Path, str | None, float, object]]:
         rel = Path(cfg.out_dir).relative_to("outputs")
         if rel not in seen:
             seen.add(rel)
-            out.append((rel, METHODS[cfg.baseline.name].applies(cfg.domain),
-                        float(OmegaConf.select(cfg, "baseline.budget_multiplier") or 1), cfg))
+            out.append((rel, METHODS[cfg.baseline.name].applies(cfg.domain), budgets_of(cfg), cfg))
     return out
 
 

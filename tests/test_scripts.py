@@ -229,7 +229,9 @@ def test_sweep_status_expands_a_plan_and_costs_what_is_left(tmp_path):
     hours = 150 * long_steps / 500_000 / 3600
     assert f"| gridworld | uniform_long | 0 (—) | — | 0 | — | — | ~{hours:.1f} |" in text
     assert "| ant_maze | uniform_plateau | 0 (—) | — | 0 | — | — | ? |" in text
-    from analysis.status import _seeds
+    from analysis.status import _seeds, budgets_of
+    assert [budgets_of(c) for c in compose_all([["domain=gridworld", f"method={m}"] for m in
+            ("uniform", "hts_cr", "hts_cr_scores_x5")])] == [1.0, 10.0, 46.0]
     assert _seeds(["0", "1", "2", "3", "7*", "8*", "9", "11"]) == "0-3,7-8*,9,11"
 
 
