@@ -82,14 +82,12 @@ def paper_scale_text() -> str:
     one line per seed count, seeds outermost, so that a sweep cut short leaves its cells
     evenly filled; rows run on some domains ``only`` are left out."""
     domain = PAPER_SCALE["domain"]
-    methods = [m for t in TABLES if budget(t) == TABLE_BUDGET for m in swept(t)
-               if domain in TABLES[t]["domains"] and seeds(t, m, domain)
-               and m not in TABLES[t].get("only", {})]
-    groups: dict[tuple, list[str]] = {}
-    for m in methods:
-        table = next(t for t in TABLES if budget(t) == TABLE_BUDGET and m in swept(t))
-        top = PAPER_SCALE["hts_cr_seeds" if m.startswith("hts_cr") else "seeds"]
-        groups.setdefault((seeds(table, m, domain), top), []).append(m)
+    groups: dict[tuple, list[str]] = {}   # (the table's seeds, the paper's) -> methods
+    for t in (t for t in TABLES if budget(t) == TABLE_BUDGET and domain in TABLES[t]["domains"]):
+        for m in swept(t):
+            if seeds(t, m, domain) and m not in TABLES[t].get("only", {}):
+                top = PAPER_SCALE["hts_cr_seeds" if m.startswith("hts_cr") else "seeds"]
+                groups.setdefault((seeds(t, m, domain), top), []).append(m)
     return "\n".join([
         f"# The paper's scale on {domain}: every cell of the four tables at "
         f"{PAPER_SCALE['seeds']} seeds (HTS-CR {PAPER_SCALE['hts_cr_seeds']} searches, the "

@@ -52,7 +52,7 @@ class Cell:
     scaled: list[float] = field(default_factory=list)    # a rerun's old run, to today's steps
     commits: set[str] = field(default_factory=set)
     left: float = 0.0          # the fraction of a run still to train, summed over seeds
-    scale: float = 1.0         # a run's env steps in budgets T (HTS-CR: its 10 T)
+    scale: float = 1.0         # a run's env steps in budgets T (HTS-CR: its search's, budgets_of)
     steps: float | None = None  # its budget T in env steps (None: the budget gives none)
 
 
@@ -202,10 +202,9 @@ def _add(cell: Cell, seed: str, kind: str, meta: dict | None, folder: Path | Non
 
 def _steps(cfg) -> float | None:
     """A run's budget T in env steps; ``None`` where its budget gives the domain none."""
-    try:
-        return float(cfg.total_steps) if cfg.total_steps is not None else None
-    except Exception:   # (omegaconf: the domain has no such budget)
-        return None
+    from runner.config import budget_steps
+    steps = budget_steps(cfg)
+    return None if steps is None else float(steps)
 
 
 def _cells(entries) -> dict[tuple[str, str], Cell]:
@@ -233,8 +232,8 @@ def found(roots=ROOTS) -> dict[tuple[str, str], Cell]:
 
 def _per_step(cells: dict[tuple[str, str], Cell]) -> dict[str, float]:
     """Per domain, the mean wall time of its finished runs per env step (an HTS-CR run
-    counts its 10 T), so that a budget no run has finished yet is costed from the
-    others' throughput."""
+    counts its budgets T, :func:`budgets_of`), so that a budget no run has finished yet
+    is costed from the others' throughput."""
     walls = defaultdict(list)
     for (domain, _), c in cells.items():
         if c.steps:
@@ -327,11 +326,11 @@ def report(plans: list[Path], roots=ROOTS) -> str:
     """Every plan's table, then all of them together (a run two plans name counts
     once). A domain's cost per env step comes from every plan's finished runs, so an
     ablation's new cells, or a cell at a new budget, are costed from the comparison's."""
-    runs = {p: [(rel, scale, cfg) for rel, not_applicable, scale, cfg in planned([p])
+    runs = {p: [(rel, scale, _steps(cfg), cfg) for rel, not_applicable, scale, cfg in planned([p])
                 if not_applicable is None] for p in plans}
-    unique = {rel: (scale, cfg) for r in runs.values() for rel, scale, cfg in r}
-    states = {rel: state(rel, roots, cfg) for rel, (_, cfg) in unique.items()}  # read once
-    overall = _cells((rel, scale, _steps(cfg), states[rel]) for rel, (scale, cfg) in unique.items())
+    unique = {rel: (scale, steps, cfg) for r in runs.values() for rel, scale, steps, cfg in r}
+    states = {rel: state(rel, roots, cfg) for rel, (_, _, cfg) in unique.items()}  # read once
+    overall = _cells((rel, scale, steps, states[rel]) for rel, (scale, steps, _) in unique.items())
     per_step = _per_step(overall)
     parts = ["# Where the sweeps stand\n",
              f"Written by `make status` (`analysis/status.py`) at {now()} from the run "
@@ -340,8 +339,8 @@ def report(plans: list[Path], roots=ROOTS) -> str:
     for p in plans:
         name = p.resolve().relative_to(REPO) if p.resolve().is_relative_to(REPO) else p
         parts += [f"## {p.stem} (`{name}`)\n",
-                  table(_cells((rel, scale, _steps(cfg), states[rel])
-                               for rel, scale, cfg in runs[p]),
+                  table(_cells((rel, scale, steps, states[rel])
+                               for rel, scale, steps, _ in runs[p]),
                         per_step, overall) + "\n"]
     parts += ["## All plans\n", summary(overall, per_step)]
     return "\n".join(parts)

@@ -81,6 +81,15 @@ class Setup:
     eval_every: int       # env steps between evaluations
 
 
+def budget_steps(cfg: DictConfig):
+    """The run's ``total_steps`` (its budget's steps, unless given on the command line),
+    or ``None`` where its budget gives the domain none."""
+    try:
+        return cfg.total_steps
+    except Exception:   # (omegaconf: the domain has no such budget)
+        return None
+
+
 def validate(cfg: DictConfig) -> Setup:
     """Stop at start-up, before any env is built, with one clear line; else the run's
     :class:`Setup`, built in checking it."""
@@ -98,11 +107,7 @@ def validate(cfg: DictConfig) -> Setup:
     if cfg.domain.name not in DOMAINS:
         _fail("domain.name", cfg.domain.name, sorted(DOMAINS))
     budgets = cfg.domain.get("budgets") or {}
-    try:
-        steps = cfg.total_steps   # the budget's steps, unless given on the command line
-    except Exception:             # (omegaconf: the domain has no such budget)
-        steps = None
-    if steps is None:
+    if budget_steps(cfg) is None:
         raise ConfigError(f"config error: budget={cfg.budget.name}: domain {cfg.domain.name} "
                           f"gives it no steps (domain.budgets.{cfg.budget.name}; its budgets: "
                           f"{', '.join(k for k, v in budgets.items() if v is not None)}); "
