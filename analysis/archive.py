@@ -21,6 +21,12 @@ An HTS-CR run's final run (``final/``) is archived with it, like a run of its ow
 it replaces a final run of the older layout (in the run's own folder, moved by the runner
 to ``final.fixed/``), the archive's old copy of that final run goes to
 ``results/archive/hts_cr_final_fixed/`` (kept, no longer read by the tables).
+
+A run that trains otherwise than its archived copy (``replace=true`` moved the older one
+aside in ``outputs/``, e.g. after a domain's budget changed) replaces that copy whole: the
+copy's files are removed first, so no scoring run or final run of the older one stays
+beside the new run's. Keep an older archived copy elsewhere first where it is still read
+(as ``results/archive/gridworld_1M/`` keeps the grid world's runs at 1M).
 """
 
 from __future__ import annotations
@@ -33,6 +39,7 @@ from pathlib import Path
 
 from analysis.collect import ARCHIVE_DIGITS as DIGITS
 from runner.folder import run_folders
+from runner.identity import differences
 
 KEEP = ("config.yaml", "meta.json", "eval.csv", "rcg.csv", "hts_cr_search.csv")
 SUB_KEEP = ("config.yaml", "meta.json", "eval.csv")
@@ -117,13 +124,26 @@ def _final(run: Path, dst: Path, rel: Path, legacy_to: Path | None) -> int:
     return _copy(run / "final", dst / "final", KEEP) + _thin(run / "final", dst / "final")
 
 
+def _trains_otherwise(run: Path, copy: Path) -> bool:
+    """Whether the archived ``copy`` holds another run than ``run`` (``runner.identity``)."""
+    from omegaconf import OmegaConf
+    if not (copy / "config.yaml").exists():
+        return False
+    saved, now = (OmegaConf.to_container(OmegaConf.load(p / "config.yaml"), resolve=True)
+                  for p in (copy, run))
+    return bool(differences(saved, now))
+
+
 def archive(src: Path, dst: Path, legacy_to: Path | None = None) -> dict:
-    counts = {"finished": 0, "searches": 0, "unchanged": 0, "bytes": 0}
+    counts = {"finished": 0, "searches": 0, "unchanged": 0, "replaced": 0, "bytes": 0}
     for run in run_folders(src):
         status, rel = _status(run), run.relative_to(src)
         hts_cr = (run / "hts_cr_search.csv").exists()
         if status != "finished" and not hts_cr:
             continue
+        if _trains_otherwise(run, dst / rel):
+            shutil.rmtree(dst / rel)   # another run's copy: none of its files stay
+            counts["replaced"] += 1
         if status != "finished" and _status(dst / rel) == "finished":
             continue   # a finished archived run entered again (a new final run): kept till done
         if status == "finished" and _archived(run, dst / rel):
@@ -197,8 +217,8 @@ def main(argv=None) -> dict:
         c = archive(args.outputs, args.archive, legacy_to=args.fixed_finals)
         total = sum(p.stat().st_size for p in args.archive.rglob("*") if p.is_file())
         print(f"archived {c['finished']} finished runs and {c['searches']} unfinished "
-              f"HTS-CR searches into {args.archive}, {c['unchanged']} finished runs there "
-              f"already ({c['bytes'] / 1e6:.1f} MB written; "
+              f"HTS-CR searches into {args.archive} ({c['replaced']} replacing a copy of "
+              f"another run), {c['unchanged']} finished runs there already ({c['bytes'] / 1e6:.1f} MB written; "
               f"the archive holds {total / 1e6:.1f} MB)")
     return c
 

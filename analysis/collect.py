@@ -117,14 +117,14 @@ def load_run(path: Path) -> pd.DataFrame:
     for name in ("meta.json", "config.yaml"):
         if not (path / name).exists():
             raise ValueError(f"{name} is missing")
-    if not eval_path(path).exists():
-        raise ValueError("eval.csv is missing")
     try:
         meta = json.loads((path / "meta.json").read_text())
     except json.JSONDecodeError:
         raise ValueError("meta.json is half-written (not valid JSON)") from None
-    if meta.get("status") != "finished":
+    if meta.get("status") != "finished":   # before eval.csv: an archived search lacks it
         raise ValueError(f"not finished (status {meta.get('status')!r})")
+    if not eval_path(path).exists():
+        raise ValueError("eval.csv is missing")
     try:
         cfg = OmegaConf.load(path / "config.yaml")
         for key in ("domain.name", "method", "baseline.name", "progression.name", "seed",

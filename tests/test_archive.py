@@ -60,6 +60,34 @@ def test_archive_keeps_small_files_and_a_thinned_gzipped_log(tmp_path):
     assert gzip.decompress(before).startswith(b"step,worker,complexity,performance\n")
 
 
+def _search(run, curriculum: str, total_steps: int):
+    """``run`` given one finished scoring run of ``curriculum``."""
+    sub = run / "search" / f"000_{curriculum}" / "run_0"
+    sub.mkdir(parents=True)
+    (sub / "config.yaml").write_text(f"total_steps: {total_steps}\n")
+    (sub / "meta.json").write_text(json.dumps({"status": "finished",
+                                               "target_training_performance": 0.5}))
+    (sub / "eval.csv").write_text("step,metric,episodes\n0,0.5,10\n")
+
+
+def test_a_run_that_trains_otherwise_replaces_its_archived_copy_whole(tmp_path):
+    """A search rerun at another budget (``replace=true`` in outputs/) leaves none of the
+    older search's scoring runs in the archive beside its own."""
+    old = fake_run(tmp_path / "outputs", "gridworld", "hts_cr", 0, [0.0, 1.0, 1.0],
+                   baseline="hts_cr")
+    _search(old, "0-0.5", 2000)
+    assert archive(tmp_path / "outputs", tmp_path / "runs")["finished"] == 1
+    shutil.rmtree(old)
+    new = fake_run(tmp_path / "outputs", "gridworld", "hts_cr", 0, [0.0, 1.0],
+                   baseline="hts_cr")
+    _search(new, "0.25-0", 1000)
+    counts = archive(tmp_path / "outputs", tmp_path / "runs")
+    assert counts["finished"] == 1 and counts["replaced"] == 1
+    kept = tmp_path / "runs/gridworld/hts_cr/seed=0"
+    assert [p.name for p in (kept / "search").iterdir()] == ["000_0.25-0"]
+    assert (kept / "eval.csv").read_text() == (new / "eval.csv").read_text()
+
+
 def test_scripts_read_an_archived_run_when_outputs_lacks_it(tmp_path, monkeypatch):
     from analysis.plot_run import plot_run
     from analysis.target_episodes import target_episodes
