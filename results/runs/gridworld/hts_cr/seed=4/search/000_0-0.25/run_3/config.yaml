@@ -1,5 +1,12 @@
 domain:
   name: gridworld
+  table:
+    label: GW Maze
+    unit: '%'
+    order: 1
+  bench:
+    steps: 50000
+    target: 50000
   env: {}
   mapping:
     start_distance:
@@ -17,16 +24,24 @@ domain:
   friction:
     min_interval: 20
   calibration:
-    steps: 1000000
+    steps: 500000
+    cap: 4000000
     eval_every: 10000
   budgets:
     smoke: 2048
-    quick: 1000000
-    paper: 1000000
+    quick: 500000
+    long: 1000000
   ppo: {}
   rcg:
     episode_length: 50
     walk_action_repeat: 1
+  plr:
+    worker:
+      buffer_size: 468
+      min_fill: 234
+    shared:
+      buffer_size: 1000
+      min_fill: 500
 progression:
   name: schedule
   label: schedule
@@ -36,17 +51,18 @@ progression:
   - 1.0
   starts:
   - 0
+  - 6250
   - 12500
-  - 25000
 baseline:
   name: none
 noise:
   kind: none
 budget:
   name: quick
+  folder_suffix: ''
   eval_every: null
   evals: 20
-algo:
+ppo:
   learning_rate: 0.00025
   n_steps: 256
   batch_size: 256
@@ -61,17 +77,20 @@ algo:
   - 64
   - 64
   activation: tanh
+  features_extractor: null
   normalize_reward: true
+schema: 2
 seed: 4839888
 workers: 4
 vec_env: dummy
-total_steps: 70000
-eval_every: 70000
+total_steps: 35000
+eval_every: 35000
 eval_episodes: 50
 checkpoint_every: null
+eval_from: 35000
 progress_bar: false
 torch_threads: 1
-replace: false
+torch_mkldnn: true
+replace: true
 method: hts_cr
 out_dir: outputs/gridworld/hts_cr/seed=4
-eval_from: 70000
