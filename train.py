@@ -11,23 +11,28 @@ from hydra.types import RunMode
 from omegaconf import DictConfig
 
 from runner import ConfigError, FolderBusy, NotApplicable
+from runner.folder import drop_unstarted
 from runner.run import check_out_dir, run
 
 
 @hydra.main(version_base="1.3", config_path="conf", config_name="config")
 def main(cfg: DictConfig) -> float:
     hc = HydraConfig.get()
+    out = Path(hc.runtime.output_dir)
     try:
-        return run(cfg, out_dir=Path(hc.runtime.output_dir))
+        return run(cfg, out_dir=out)
     except (NotApplicable, FolderBusy) as e:
         # a sweep skips the cell: the paper's matrix has holes, and a run another
         # process trains is that process's to finish
+        if not isinstance(e, FolderBusy):
+            drop_unstarted(out)
         if hc.mode == RunMode.MULTIRUN:
             print(f"skipped: {e}", file=sys.stderr)
             return float("nan")
         print(e, file=sys.stderr)
         sys.exit(2)
     except ConfigError as e:
+        drop_unstarted(out)
         print(e, file=sys.stderr)
         sys.exit(2)
 

@@ -40,6 +40,21 @@ def run_folders(root: Path, pattern: str = "*/*/seed=*") -> list[Path]:
 
 Train = Callable[[DictConfig, Path], float]
 
+# what Hydra writes into a job's folder before the job runs
+HYDRA_ONLY = {".hydra", "train.log"}
+
+
+def drop_unstarted(out: Path) -> bool:
+    """Remove ``out`` where it holds only what Hydra wrote before the job ran (its
+    ``.hydra/`` and ``train.log``): a job stopped by its config never leaves an empty
+    run folder behind. A folder holding anything else (a run) is left as it is."""
+    import shutil
+    out = Path(out)
+    if not out.is_dir() or not {p.name for p in out.iterdir()} <= HYDRA_ONLY:
+        return False
+    shutil.rmtree(out)
+    return True
+
 
 class FolderBusy(ConfigError):
     """Another process is training the run folder: a sweep skips the job, a single run

@@ -209,6 +209,17 @@ def test_cli_bad_value_exits_with_one_line(tmp_path):
     r = _cli("workers=0", f"out_dir={tmp_path}/x")
     assert r.returncode == 2
     assert r.stderr.strip().splitlines()[-1].startswith("config error: workers=0")
+    assert not (tmp_path / "x").exists()   # Hydra's folder of a job that never ran: gone
+
+
+def test_a_config_error_leaves_a_folder_that_holds_a_run_as_it_was(tmp_path):
+    from runner.folder import drop_unstarted
+    (tmp_path / "run/.hydra").mkdir(parents=True)
+    (tmp_path / "run/train.log").write_text("")
+    (tmp_path / "run/config.yaml").write_text("seed: 0\n")
+    assert not drop_unstarted(tmp_path / "run") and (tmp_path / "run/config.yaml").exists()
+    (tmp_path / "run/config.yaml").unlink()
+    assert drop_unstarted(tmp_path / "run") and not (tmp_path / "run").exists()
 
 
 def test_cli_run_writes_hydra_folder(tmp_path):
