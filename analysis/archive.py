@@ -218,7 +218,8 @@ def main(argv=None) -> dict:
         total = sum(p.stat().st_size for p in args.archive.rglob("*") if p.is_file())
         print(f"archived {c['finished']} finished runs and {c['searches']} unfinished "
               f"HTS-CR searches into {args.archive} ({c['replaced']} replacing a copy of "
-              f"another run), {c['unchanged']} finished runs there already ({c['bytes'] / 1e6:.1f} MB written; "
+              f"another run), {c['unchanged']} finished runs there already "
+              f"({c['bytes'] / 1e6:.1f} MB written; "
               f"the archive holds {total / 1e6:.1f} MB)")
     return c
 
