@@ -26,7 +26,9 @@ A run that trains otherwise than its archived copy (``replace=true`` moved the o
 aside in ``outputs/``, e.g. after a domain's budget changed) replaces that copy whole: the
 copy's files are removed first, so no scoring run or final run of the older one stays
 beside the new run's. Keep an older archived copy elsewhere first where it is still read
-(as ``results/archive/gridworld_1M/`` keeps the grid world's runs at 1M).
+(as ``results/archive/gridworld_1M/`` keeps the grid world's runs at 1M). A run that
+started before the copy's (an ``outputs/`` of a stale checkout) never replaces it: it is
+left out and counted as older.
 """
 
 from __future__ import annotations
@@ -124,6 +126,13 @@ def _final(run: Path, dst: Path, rel: Path, legacy_to: Path | None) -> int:
     return _copy(run / "final", dst / "final", KEEP) + _thin(run / "final", dst / "final")
 
 
+def _started(run: Path) -> str:
+    try:
+        return json.loads((run / "meta.json").read_text()).get("start_time") or ""
+    except (OSError, json.JSONDecodeError):
+        return ""
+
+
 def _trains_otherwise(run: Path, copy: Path) -> bool:
     """Whether the archived ``copy`` holds another run than ``run`` (``runner.identity``)."""
     from omegaconf import OmegaConf
@@ -135,13 +144,18 @@ def _trains_otherwise(run: Path, copy: Path) -> bool:
 
 
 def archive(src: Path, dst: Path, legacy_to: Path | None = None) -> dict:
-    counts = {"finished": 0, "searches": 0, "unchanged": 0, "replaced": 0, "bytes": 0}
+    counts = {"finished": 0, "searches": 0, "unchanged": 0, "replaced": 0, "older": 0,
+              "bytes": 0}
     for run in run_folders(src):
         status, rel = _status(run), run.relative_to(src)
         hts_cr = (run / "hts_cr_search.csv").exists()
         if status != "finished" and not hts_cr:
             continue
         if _trains_otherwise(run, dst / rel):
+            started, copy_started = _started(run), _started(dst / rel)
+            if started and copy_started and started < copy_started:   # ISO times, UTC
+                counts["older"] += 1
+                continue
             shutil.rmtree(dst / rel)   # another run's copy: none of its files stay
             counts["replaced"] += 1
         if status != "finished" and _status(dst / rel) == "finished":
@@ -218,7 +232,8 @@ def main(argv=None) -> dict:
         total = sum(p.stat().st_size for p in args.archive.rglob("*") if p.is_file())
         print(f"archived {c['finished']} finished runs and {c['searches']} unfinished "
               f"HTS-CR searches into {args.archive} ({c['replaced']} replacing a copy of "
-              f"another run), {c['unchanged']} finished runs there already "
+              f"another run; {c['older']} older than the other run archived there, left "
+              f"out), {c['unchanged']} finished runs there already "
               f"({c['bytes'] / 1e6:.1f} MB written; "
               f"the archive holds {total / 1e6:.1f} MB)")
     return c

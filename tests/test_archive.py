@@ -77,15 +77,24 @@ def test_a_run_that_trains_otherwise_replaces_its_archived_copy_whole(tmp_path):
                    baseline="hts_cr")
     _search(old, "0-0.5", 2000)
     assert archive(tmp_path / "outputs", tmp_path / "runs")["finished"] == 1
-    shutil.rmtree(old)
+    shutil.move(old, tmp_path / "stale")   # a stale checkout's outputs/ keeps the old run
     new = fake_run(tmp_path / "outputs", "gridworld", "hts_cr", 0, [0.0, 1.0],
                    baseline="hts_cr")
     _search(new, "0.25-0", 1000)
+    for run, start in ((tmp_path / "stale", "2026-12-01"), (new, "2026-12-02")):
+        (run / "meta.json").write_text(json.dumps({"status": "finished",
+                                                   "start_time": f"{start}T00:00:00+00:00"}))
     counts = archive(tmp_path / "outputs", tmp_path / "runs")
     assert counts["finished"] == 1 and counts["replaced"] == 1
     kept = tmp_path / "runs/gridworld/hts_cr/seed=0"
     assert [p.name for p in (kept / "search").iterdir()] == ["000_0.25-0"]
     assert (kept / "eval.csv").read_text() == (new / "eval.csv").read_text()
+    # the older run, archived from the stale outputs/, replaces nothing
+    (tmp_path / "stale_outputs/gridworld/hts_cr").mkdir(parents=True)
+    shutil.move(tmp_path / "stale", tmp_path / "stale_outputs/gridworld/hts_cr/seed=0")
+    counts = archive(tmp_path / "stale_outputs", tmp_path / "runs")
+    assert counts["older"] == 1 and counts["finished"] == counts["replaced"] == 0
+    assert [p.name for p in (kept / "search").iterdir()] == ["000_0.25-0"]
 
 
 def test_scripts_read_an_archived_run_when_outputs_lacks_it(tmp_path, monkeypatch):

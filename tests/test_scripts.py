@@ -304,3 +304,20 @@ def test_the_committed_budget_report_is_what_the_calibrations_give(capsys):
     for d in domains.group(1).split():
         main([str(Path("results/calibration") / d), "--any-code"])
     assert capsys.readouterr().out == (REPO / "results/calibration/budgets.txt").read_text()
+
+
+def test_rerun_check_sets_a_rerun_beside_the_archived_run(compose_cfg, tmp_path, capsys):
+    """A run rerun on the machine that ran it: every evaluation the same; an archived
+    evaluation that differs is named as the first that parts."""
+    from runner.run import run
+    from scripts.rerun_check import main
+    out = tmp_path / "run"
+    run(compose_cfg("budget=smoke", "eval_every=1024", f"out_dir={out}"), out_dir=out, quiet=True)
+    table = main([str(out), "--until", "2048"])
+    assert list(table.step) == [0, 1024, 2048] and table.same.all()
+    assert "3 of 3 evaluations the same" in capsys.readouterr().out
+    evals = pd.read_csv(out / "eval.csv")
+    evals.loc[evals.step == 2048, "metric"] += 0.5
+    evals.to_csv(out / "eval.csv", index=False)
+    main([str(out), "--until", "2048"])
+    assert "2 of 3 evaluations the same; first differs at step 2048" in capsys.readouterr().out

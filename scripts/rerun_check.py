@@ -1,0 +1,97 @@
+"""Does this machine train an archived run as the machine that ran it did? Rerun the run's
+own ``config.yaml`` into a scratch folder up to its evaluation at ``--until`` env steps,
+stop it there, and set each evaluation beside the archived one.
+
+    python scripts/rerun_check.py results/runs/predator_prey/friction_sampling/seed=0
+    python scripts/rerun_check.py results/runs/point_maze/uniform/seed=2 --until 400000
+
+Same numbers at every evaluation: this machine computes the run as its own did (a full
+rerun would then be the archived run). A first evaluation alike and a later one not:
+the training diverged, as it does where two machines' numerical kernels differ
+(``scripts/kernel_check.py``; predator-prey's CNN under oneDNN). The last lines are the
+machine each ran on (``runner.io.machine``; runs archived before it was recorded: unknown).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import pandas as pd
+
+REPO = Path(__file__).resolve().parents[1]
+# the child: the archived config, its out_dir the scratch folder, trained by the runner
+CHILD = ("import sys; from omegaconf import OmegaConf; from runner.run import run; "
+         "cfg = OmegaConf.load(sys.argv[1]); cfg.out_dir = sys.argv[2]; cfg.progress_bar = False; "
+         "run(cfg, out_dir=sys.argv[2], quiet=True)")
+
+
+def _evals(path: Path) -> pd.DataFrame | None:
+    try:
+        return pd.read_csv(path)
+    except (OSError, pd.errors.EmptyDataError):
+        return None
+
+
+def rerun(run: Path, until: int, scratch: Path, poll: float = 2.0) -> pd.DataFrame:
+    """The rerun's evaluations up to the first at ``until`` steps or past it (the child
+    stopped there), or all of them where the run ends first."""
+    env = {**os.environ, "MUJOCO_GL": os.environ.get("MUJOCO_GL", "disable")}
+    child = subprocess.Popen([sys.executable, "-c", CHILD, str(run / "config.yaml"),
+                              str(scratch)], cwd=REPO, env=env)
+    try:
+        while child.poll() is None:
+            got = _evals(scratch / "eval.csv")
+            if got is not None and len(got) and got.step.max() >= until:
+                break
+            time.sleep(poll)
+    finally:
+        if child.poll() is None:
+            child.terminate()
+            child.wait()
+    got = _evals(scratch / "eval.csv")
+    if got is None:
+        raise SystemExit(f"{run}: the rerun wrote no evaluation (exit {child.returncode})")
+    return got[got.step <= max(until, got.step.min())] if len(got) else got
+
+
+def compare(archived: pd.DataFrame, rerun: pd.DataFrame) -> pd.DataFrame:
+    """Each evaluation of the rerun beside the archived one at the same step."""
+    both = rerun[["step", "metric"]].merge(archived[["step", "metric"]], on="step",
+                                           how="left", suffixes=("_rerun", "_archived"))
+    both["same"] = both.metric_rerun == both.metric_archived
+    return both[["step", "metric_archived", "metric_rerun", "same"]]
+
+
+def main(argv=None) -> pd.DataFrame:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("run", type=Path, help="an archived (or finished) run folder")
+    ap.add_argument("--until", type=int, default=None,
+                    help="env steps to rerun to (default: the run's second evaluation after 0)")
+    ap.add_argument("--keep", type=Path, default=None, help="rerun here, kept (default: a "
+                    "temporary folder, removed)")
+    args = ap.parse_args(argv)
+    archived = pd.read_csv(args.run / "eval.csv")
+    until = args.until if args.until is not None else int(archived.step.iloc[min(2, len(archived) - 1)])
+    with tempfile.TemporaryDirectory() as tmp:
+        scratch = args.keep or Path(tmp) / "rerun"
+        table = compare(archived, rerun(args.run, until, scratch))
+    print(table.to_string(index=False))
+    parted = table[~table.same]
+    print(f"{len(table) - len(parted)} of {len(table)} evaluations the same"
+          + (f"; first differs at step {int(parted.step.iloc[0])}" if len(parted) else ""))
+    from runner.io import machine
+    meta = json.loads((args.run / "meta.json").read_text())
+    print(f"archived on: {json.dumps(meta.get('machine') or 'unknown (not recorded then)')}")
+    print(f"rerun on:    {json.dumps(machine())}")
+    return table
+
+
+if __name__ == "__main__":
+    main()
