@@ -1,6 +1,7 @@
-"""Does this machine train an archived run as the machine that ran it did? Rerun the run's
-own ``config.yaml`` into a scratch folder up to its evaluation at ``--until`` env steps,
-stop it there, and set each evaluation beside the archived one.
+"""Does this machine train an archived run as the machine that ran it did? Rerun the run
+(today's config of its method, domain, seed and budget, refused where the archived
+``config.yaml`` trained with other values) into a scratch folder up to its evaluation at
+``--until`` env steps, stop it there, and set each evaluation beside the archived one.
 
     python scripts/rerun_check.py results/runs/predator_prey/friction_sampling/seed=0
     python scripts/rerun_check.py results/runs/point_maze/uniform/seed=2 --until 400000
@@ -26,10 +27,29 @@ from pathlib import Path
 import pandas as pd
 
 REPO = Path(__file__).resolve().parents[1]
-# the child: the archived config, its out_dir the scratch folder, trained by the runner
+# the child: the config to rerun, trained by the runner into the scratch folder
 CHILD = ("import sys; from omegaconf import OmegaConf; from runner.run import run; "
-         "cfg = OmegaConf.load(sys.argv[1]); cfg.out_dir = sys.argv[2]; cfg.progress_bar = False; "
-         "run(cfg, out_dir=sys.argv[2], quiet=True)")
+         "run(OmegaConf.load(sys.argv[1]), out_dir=sys.argv[2], quiet=True)")
+
+
+def todays_config(run: Path, scratch: Path):
+    """Today's config of the archived run's method, domain, seed and budget, out_dir the
+    scratch folder; SystemExit naming the values where the archived run trained with
+    others (an earlier budget, a changed default): its rerun would be another run."""
+    from omegaconf import OmegaConf
+
+    from runner.compose import compose
+    from runner.identity import differences, migrate
+    saved = migrate(OmegaConf.to_container(OmegaConf.load(run / "config.yaml"), resolve=True))
+    budget = (saved.get("budget") or {}).get("name")
+    cfg = compose(f"method={saved['method']}", f"domain={saved['domain']['name']}",
+                  f"seed={saved['seed']}", *([f"budget={budget}"] if budget else []),
+                  f"out_dir={scratch}", "progress_bar=false")
+    changed = differences(saved, OmegaConf.to_container(cfg, resolve=True))
+    if changed:
+        raise SystemExit(f"{run} trained with values today's config does not give "
+                         f"({'; '.join(changed[:6])}): a rerun would be another run")
+    return cfg
 
 
 def _evals(path: Path) -> pd.DataFrame | None:
@@ -42,9 +62,13 @@ def _evals(path: Path) -> pd.DataFrame | None:
 def rerun(run: Path, until: int, scratch: Path, poll: float = 2.0) -> pd.DataFrame:
     """The rerun's evaluations up to the first at ``until`` steps or past it (the child
     stopped there), or all of them where the run ends first."""
+    from omegaconf import OmegaConf
+    scratch.mkdir(parents=True, exist_ok=True)
+    request = scratch.with_name(f"{scratch.name}.yaml")
+    OmegaConf.save(todays_config(run, scratch), request, resolve=True)
     env = {**os.environ, "MUJOCO_GL": os.environ.get("MUJOCO_GL", "disable")}
-    child = subprocess.Popen([sys.executable, "-c", CHILD, str(run / "config.yaml"),
-                              str(scratch)], cwd=REPO, env=env)
+    child = subprocess.Popen([sys.executable, "-c", CHILD, str(request), str(scratch)],
+                             cwd=REPO, env=env)
     try:
         while child.poll() is None:
             got = _evals(scratch / "eval.csv")

@@ -308,16 +308,23 @@ def test_the_committed_budget_report_is_what_the_calibrations_give(capsys):
 
 def test_rerun_check_sets_a_rerun_beside_the_archived_run(compose_cfg, tmp_path, capsys):
     """A run rerun on the machine that ran it: every evaluation the same; an archived
-    evaluation that differs is named as the first that parts."""
+    evaluation that differs is named as the first that parts; a run of values today's
+    config does not give is refused."""
     from runner.run import run
     from scripts.rerun_check import main
     out = tmp_path / "run"
-    run(compose_cfg("budget=smoke", "eval_every=1024", f"out_dir={out}"), out_dir=out, quiet=True)
-    table = main([str(out), "--until", "2048"])
-    assert list(table.step) == [0, 1024, 2048] and table.same.all()
-    assert "3 of 3 evaluations the same" in capsys.readouterr().out
+    run(compose_cfg("budget=smoke", f"out_dir={out}"), out_dir=out, quiet=True)
     evals = pd.read_csv(out / "eval.csv")
-    evals.loc[evals.step == 2048, "metric"] += 0.5
+    last = int(evals.step.iloc[-1])
+    table = main([str(out), "--until", str(last)])
+    assert list(table.step) == list(evals.step) and len(evals) == 3 and table.same.all()
+    assert "3 of 3 evaluations the same" in capsys.readouterr().out
+    evals.loc[evals.step == last, "metric"] += 0.5
     evals.to_csv(out / "eval.csv", index=False)
-    main([str(out), "--until", "2048"])
-    assert "2 of 3 evaluations the same; first differs at step 2048" in capsys.readouterr().out
+    main([str(out), "--until", str(last)])
+    assert f"2 of 3 evaluations the same; first differs at step {last}" in capsys.readouterr().out
+    other = tmp_path / "other"
+    run(compose_cfg("budget=smoke", "eval_every=512", f"out_dir={other}"), out_dir=other,
+        quiet=True)
+    with pytest.raises(SystemExit, match="eval_interval: 512 -> "):
+        main([str(other)])
