@@ -6,10 +6,13 @@
     python scripts/rerun_check.py results/runs/predator_prey/friction_sampling/seed=0
     python scripts/rerun_check.py results/runs/point_maze/uniform/seed=2 --until 400000
 
-Same numbers at every evaluation: this machine computes the run as its own did (a full
-rerun would then be the archived run). A first evaluation alike and a later one not:
-the training diverged, as it does where two machines' numerical kernels differ
-(``scripts/kernel_check.py``; predator-prey's CNN under oneDNN). The last lines are the
+Same numbers at every evaluation and the same training episodes (``curriculum.csv``, as
+the archive keeps it): this machine computes the run as its own did (a full rerun would
+then be the archived run). A first evaluation alike and a later one not, with training
+episodes that part: the training diverged, as it does where two machines' numerical
+kernels differ (``scripts/kernel_check.py``; predator-prey's CNN under oneDNN). The same
+training with other evaluations: the evaluation changed (runs evaluated before batched
+evaluation, ``scripts/eval_agreement.py``). The last lines are the
 machine each ran on (``runner.io.machine``; runs archived before it was recorded: unknown).
 """
 
@@ -93,6 +96,22 @@ def compare(archived: pd.DataFrame, rerun: pd.DataFrame) -> pd.DataFrame:
     return both[["step", "metric_archived", "metric_rerun", "same"]]
 
 
+def same_training(archived_log: Path, rerun_log: Path) -> tuple[int, int, int | None]:
+    """The rerun's training episodes (``curriculum.csv``, the columns and precision the
+    archive keeps) against the archived run's: (episodes alike, episodes compared, the
+    env step of the first that differs or None). Evaluations can differ where training
+    does not (evaluated before evaluation was batched; ``scripts/eval_agreement.py``)."""
+    from analysis.archive import THIN
+    from analysis.collect import at_archive_precision
+    columns = THIN["curriculum.csv"]
+    a, b = (pd.read_csv(f)[columns] for f in (archived_log, rerun_log))
+    n = min(len(a), len(b))
+    a, b = (d.iloc[:n].apply(at_archive_precision).reset_index(drop=True) for d in (a, b))
+    differs = ~(a == b).all(axis=1)
+    first = int(b.step[differs].iloc[0]) if differs.any() else None
+    return int(n - differs.sum()), n, first
+
+
 def main(argv=None) -> pd.DataFrame:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("run", type=Path, help="an archived (or finished) run folder")
@@ -103,13 +122,23 @@ def main(argv=None) -> pd.DataFrame:
     args = ap.parse_args(argv)
     archived = pd.read_csv(args.run / "eval.csv")
     until = args.until if args.until is not None else int(archived.step.iloc[min(2, len(archived) - 1)])
+    from analysis.collect import run_file
     with tempfile.TemporaryDirectory() as tmp:
         scratch = args.keep or Path(tmp) / "rerun"
         table = compare(archived, rerun(args.run, until, scratch))
+        log = run_file(args.run, "curriculum.csv")
+        training = (same_training(log, scratch / "curriculum.csv")
+                    if log and (scratch / "curriculum.csv").exists() else None)
     print(table.to_string(index=False))
     parted = table[~table.same]
     print(f"{len(table) - len(parted)} of {len(table)} evaluations the same"
           + (f"; first differs at step {int(parted.step.iloc[0])}" if len(parted) else ""))
+    if training is None:
+        print("training episodes: no curriculum.csv to compare")
+    else:
+        alike, n, first = training
+        print(f"training episodes: {alike} of {n} the same (step, worker, complexity, "
+              "performance)" + (f"; first differs at step {first}" if first is not None else ""))
     from runner.io import machine
     meta = json.loads((args.run / "meta.json").read_text())
     print(f"archived on: {json.dumps(meta.get('machine') or 'unknown (not recorded then)')}")

@@ -318,11 +318,20 @@ def test_rerun_check_sets_a_rerun_beside_the_archived_run(compose_cfg, tmp_path,
     last = int(evals.step.iloc[-1])
     table = main([str(out), "--until", str(last)])
     assert list(table.step) == list(evals.step) and len(evals) == 3 and table.same.all()
-    assert "3 of 3 evaluations the same" in capsys.readouterr().out
+    out_text = capsys.readouterr().out
+    assert "3 of 3 evaluations the same" in out_text
+    episodes = len(pd.read_csv(out / "curriculum.csv"))
+    assert f"training episodes: {episodes} of {episodes} the same" in out_text
     evals.loc[evals.step == last, "metric"] += 0.5
     evals.to_csv(out / "eval.csv", index=False)
+    log = pd.read_csv(out / "curriculum.csv")
+    log.loc[3, "performance"] += 0.5   # an episode trained otherwise
+    log.to_csv(out / "curriculum.csv", index=False)
     main([str(out), "--until", str(last)])
-    assert f"2 of 3 evaluations the same; first differs at step {last}" in capsys.readouterr().out
+    out_text = capsys.readouterr().out
+    assert f"2 of 3 evaluations the same; first differs at step {last}" in out_text
+    assert (f"training episodes: {episodes - 1} of {episodes} the same (step, worker, "
+            f"complexity, performance); first differs at step {log.step[3]}") in out_text
     other = tmp_path / "other"
     run(compose_cfg("budget=smoke", "eval_every=512", f"out_dir={other}"), out_dir=other,
         quiet=True)
