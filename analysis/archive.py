@@ -40,8 +40,7 @@ from pathlib import Path
 
 
 from analysis.collect import ARCHIVE_DIGITS as DIGITS
-from runner.folder import run_folders
-from runner.identity import differences
+from runner.folder import run_folders, trained_otherwise
 
 KEEP = ("config.yaml", "meta.json", "eval.csv", "rcg.csv", "hts_cr_search.csv")
 SUB_KEEP = ("config.yaml", "meta.json", "eval.csv")
@@ -50,11 +49,15 @@ THIN = {"curriculum.csv": ["step", "worker", "complexity", "performance"],
         "teacher.csv": None}
 
 
-def _status(run: Path) -> str | None:
+def _meta(run: Path) -> dict:
     try:
-        return json.loads((run / "meta.json").read_text()).get("status")
+        return json.loads((run / "meta.json").read_text())
     except (OSError, json.JSONDecodeError):
-        return None
+        return {}
+
+
+def _status(run: Path) -> str | None:
+    return _meta(run).get("status")
 
 
 def _copy(src: Path, dst: Path, names) -> int:
@@ -126,21 +129,10 @@ def _final(run: Path, dst: Path, rel: Path, legacy_to: Path | None) -> int:
     return _copy(run / "final", dst / "final", KEEP) + _thin(run / "final", dst / "final")
 
 
-def _started(run: Path) -> str:
-    try:
-        return json.loads((run / "meta.json").read_text()).get("start_time") or ""
-    except (OSError, json.JSONDecodeError):
-        return ""
-
-
 def _trains_otherwise(run: Path, copy: Path) -> bool:
     """Whether the archived ``copy`` holds another run than ``run`` (``runner.identity``)."""
     from omegaconf import OmegaConf
-    if not (copy / "config.yaml").exists():
-        return False
-    saved, now = (OmegaConf.to_container(OmegaConf.load(p / "config.yaml"), resolve=True)
-                  for p in (copy, run))
-    return bool(differences(saved, now))
+    return bool(trained_otherwise(OmegaConf.load(run / "config.yaml"), copy))
 
 
 def archive(src: Path, dst: Path, legacy_to: Path | None = None) -> dict:
@@ -151,8 +143,11 @@ def archive(src: Path, dst: Path, legacy_to: Path | None = None) -> dict:
         hts_cr = (run / "hts_cr_search.csv").exists()
         if status != "finished" and not hts_cr:
             continue
+        if status == "finished" and _archived(run, dst / rel):
+            counts["unchanged"] += 1
+            continue
         if _trains_otherwise(run, dst / rel):
-            started, copy_started = _started(run), _started(dst / rel)
+            started, copy_started = (_meta(r).get("start_time") for r in (run, dst / rel))
             if started and copy_started and started < copy_started:   # ISO times, UTC
                 counts["older"] += 1
                 continue
@@ -160,9 +155,6 @@ def archive(src: Path, dst: Path, legacy_to: Path | None = None) -> dict:
             counts["replaced"] += 1
         if status != "finished" and _status(dst / rel) == "finished":
             continue   # a finished archived run entered again (a new final run): kept till done
-        if status == "finished" and _archived(run, dst / rel):
-            counts["unchanged"] += 1
-            continue
         counts["bytes"] += _copy(run, dst / rel, KEEP)
         if status == "finished":
             counts["bytes"] += _thin(run, dst / rel)

@@ -9,6 +9,7 @@ the caller's ``train(cfg, out) -> final metric``: this module knows no method.""
 
 from __future__ import annotations
 
+import shutil
 import sys
 import time
 from contextlib import contextmanager
@@ -48,7 +49,6 @@ def drop_unstarted(out: Path) -> bool:
     """Remove ``out`` where it holds only what Hydra wrote before the job ran (its
     ``.hydra/`` and ``train.log``): a job stopped by its config never leaves an empty
     run folder behind. A folder holding anything else (a run) is left as it is."""
-    import shutil
     out = Path(out)
     if not out.is_dir() or not {p.name for p in out.iterdir()} <= HYDRA_ONLY:
         return False

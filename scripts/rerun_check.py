@@ -42,13 +42,14 @@ def todays_config(run: Path, scratch: Path):
     from omegaconf import OmegaConf
 
     from runner.compose import compose
-    from runner.identity import differences, migrate
+    from runner.folder import trained_otherwise
+    from runner.identity import migrate
     saved = migrate(OmegaConf.to_container(OmegaConf.load(run / "config.yaml"), resolve=True))
     budget = (saved.get("budget") or {}).get("name")
     cfg = compose(f"method={saved['method']}", f"domain={saved['domain']['name']}",
                   f"seed={saved['seed']}", *([f"budget={budget}"] if budget else []),
                   f"out_dir={scratch}", "progress_bar=false")
-    changed = differences(saved, OmegaConf.to_container(cfg, resolve=True))
+    changed = trained_otherwise(cfg, run)
     if changed:
         raise SystemExit(f"{run} trained with values today's config does not give "
                          f"({'; '.join(changed[:6])}): a rerun would be another run")
