@@ -9,6 +9,11 @@ mean ± 95% CI) over the seeds below ``--split``, over the others, and over all,
 Welch interval of the two groups' difference of per-seed bests. With ``--out``, a figure
 of every seed's curve, the first group in one colour and the rest in another, a panel a
 cell. Unfinished runs are skipped and named. Seeds are grouped by number, never by result.
+
+With ``--versus``, every CELL after the first is the same runs trained again elsewhere (on
+another machine, say: ``scripts/rerun_check.py`` tells the machines apart), and each is set
+against the first on the seeds both hold: the two bests seed by seed, and the Welch
+interval of the difference of their per-seed bests.
 """
 
 from __future__ import annotations
@@ -35,6 +40,22 @@ def cell_groups(cell: Path, split: int) -> dict:
     first, rest = bests[bests.index < split], bests[bests.index >= split]
     out["difference"] = welch(mean_ci(rest), mean_ci(first)) if len(first) and len(rest) else None
     return out
+
+
+def versus(base: dict, other: dict) -> dict:
+    """``other``'s per-seed bests against ``base``'s on the seeds both hold: the pairs by
+    seed, and the Welch difference (other less base) of the two sets of bests."""
+    seeds = sorted(set(base["bests"]) & set(other["bests"]))
+    a = [other["bests"][s] for s in seeds]
+    b = [base["bests"][s] for s in seeds]
+    return {"seeds": seeds, "pairs": list(zip(seeds, b, a)),
+            "difference": welch(mean_ci(a), mean_ci(b)) if seeds else None}
+
+
+def _interval(difference: tuple) -> str:
+    d, lo, hi = difference
+    ci = "no interval (one seed)" if math.isnan(lo) else f"[{lo:+.4g}, {hi:+.4g}]"
+    return f"{d:+.4g} {ci}"
 
 
 def plot(rows: list[dict], split: int, out: Path) -> None:
@@ -65,6 +86,8 @@ def main(argv=None) -> list[dict]:
     ap.add_argument("cells", nargs="+", type=Path)
     ap.add_argument("--split", type=int, default=5, help="the first group: seeds below this")
     ap.add_argument("--out", type=Path, help="the figure of every seed's curve (png)")
+    ap.add_argument("--versus", action="store_true",
+                    help="set every later cell against the first on their common seeds")
     args = ap.parse_args(argv)
     rows = [cell_groups(c, args.split) for c in args.cells]
     for r in rows:
@@ -75,11 +98,16 @@ def main(argv=None) -> list[dict]:
                 m, hw, n = r[k]
                 print(f"  {k:>5} ({n} seeds): {pm(m, hw, '.4g')}")
         if r.get("difference"):
-            d, lo, hi = r["difference"]
-            ci = "no interval (a group of one seed)" if math.isnan(lo) else f"[{lo:+.4g}, {hi:+.4g}]"
-            print(f"  rest - first, per-seed bests: {d:+.4g} {ci}")
+            print(f"  rest - first, per-seed bests: {_interval(r['difference'])}")
         for s in r["skipped"]:
             print(f"  skipped {s}")
+    for r in rows[1:] if args.versus else []:
+        r["versus"] = v = versus(rows[0], r)
+        print(f"{r['cell']} against {rows[0]['cell']}, seed by seed (first cell's best -> this cell's):")
+        print("  " + (", ".join(f"{s}: {b:.4g} -> {a:.4g}" for s, b, a in v["pairs"])
+                      or "no seed in common"))
+        if v["difference"]:
+            print(f"  this - first, per-seed bests: {_interval(v['difference'])}")
     if args.out:
         plot(rows, args.split, args.out)
         print(f"-> {args.out}")

@@ -120,6 +120,25 @@ def test_seed_groups_sets_a_cells_later_seeds_beside_its_first(tmp_path, capsys)
     assert (tmp_path / "seeds.png").stat().st_size > 0
 
 
+def test_seed_groups_versus_sets_a_rerun_cell_against_the_first_on_common_seeds(tmp_path,
+                                                                                capsys):
+    from scripts.seed_groups import main
+    from tests.test_analysis import fake_run
+    there, here = tmp_path / "there", tmp_path / "here"
+    for seed, peak in [(0, 0.6), (1, 0.8), (2, 0.3)]:
+        fake_run(there, "point_maze", "friction_sampling", seed, [0.0, peak])
+    for seed, peak in [(0, 0.2), (1, 0.4), (5, 0.9)]:     # seed 5: not in the first cell
+        fake_run(here, "point_maze", "friction_sampling", seed, [0.0, peak])
+    cells = [str(d / "point_maze/friction_sampling") for d in (there, here)]
+    first, rerun = main(cells + ["--versus"])
+    assert "versus" not in first and rerun["versus"]["pairs"] == [(0, 0.6, 0.2), (1, 0.8, 0.4)]
+    assert rerun["versus"]["difference"][0] == pytest.approx(-0.4)
+    out = capsys.readouterr().out
+    assert "seed by seed (first cell's best -> this cell's):\n  0: 0.6 -> 0.2, 1: 0.8 -> 0.4" in out
+    assert "this - first, per-seed bests: -0.4 " in out
+    assert "versus" not in main(cells)[1]
+
+
 def test_compare_tables_names_each_changed_cell_with_old_and_new(tmp_path, capsys):
     from scripts.compare_tables import main
     old, new = tmp_path / "old", tmp_path / "new"
