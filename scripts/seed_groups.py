@@ -48,7 +48,7 @@ def versus(base: dict, other: dict) -> dict:
     seeds = sorted(set(base["bests"]) & set(other["bests"]))
     a = [other["bests"][s] for s in seeds]
     b = [base["bests"][s] for s in seeds]
-    return {"seeds": seeds, "pairs": list(zip(seeds, b, a)),
+    return {"pairs": list(zip(seeds, b, a)),
             "difference": welch(mean_ci(a), mean_ci(b)) if seeds else None}
 
 
