@@ -12,13 +12,15 @@ cell. Unfinished runs are skipped and named. Seeds are grouped by number, never 
 
 With ``--versus``, every CELL after the first is the same runs trained again elsewhere (on
 another machine, say: ``scripts/rerun_check.py`` tells the machines apart), and each is set
-against the first on the seeds both hold: the two bests seed by seed, and the Welch
-interval of the difference of their per-seed bests.
+against the first on the seeds both hold: the two bests seed by seed with the instruction
+set torch dispatched on each run's machine (``meta.json``; ``?`` where a run predates that
+record), and the Welch interval of the difference of their per-seed bests.
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import math
 from pathlib import Path
 
@@ -42,13 +44,23 @@ def cell_groups(cell: Path, split: int) -> dict:
     return out
 
 
+def dispatch(run: Path) -> str:
+    """The instruction set torch dispatched on the machine that trained ``run`` (``?``
+    where its ``meta.json`` predates the machine record)."""
+    meta = json.loads((run / "meta.json").read_text())
+    return (meta.get("machine") or {}).get("torch", {}).get("cpu_capability", "?")
+
+
 def versus(base: dict, other: dict) -> dict:
     """``other``'s per-seed bests against ``base``'s on the seeds both hold: the pairs by
-    seed, and the Welch difference (other less base) of the two sets of bests."""
+    seed, each run's machine (``dispatch``) and the Welch difference (other less base) of
+    the two sets of bests."""
     seeds = sorted(set(base["bests"]) & set(other["bests"]))
     a = [other["bests"][s] for s in seeds]
     b = [base["bests"][s] for s in seeds]
     return {"pairs": list(zip(seeds, b, a)),
+            "machines": {s: tuple(dispatch(Path(r["cell"]) / f"seed={s}") for r in (base, other))
+                         for s in seeds},
             "difference": welch(mean_ci(a), mean_ci(b)) if seeds else None}
 
 
@@ -104,8 +116,8 @@ def main(argv=None) -> list[dict]:
     for r in rows[1:] if args.versus else []:
         r["versus"] = v = versus(rows[0], r)
         print(f"{r['cell']} against {rows[0]['cell']}, seed by seed (first cell's best -> this cell's):")
-        print("  " + (", ".join(f"{s}: {b:.4g} -> {a:.4g}" for s, b, a in v["pairs"])
-                      or "no seed in common"))
+        print("  " + (", ".join(f"{s}: {b:.4g} -> {a:.4g} ({' -> '.join(v['machines'][s])})"
+                                for s, b, a in v["pairs"]) or "no seed in common"))
         if v["difference"]:
             print(f"  this - first, per-seed bests: {_interval(v['difference'])}")
     if args.out:

@@ -1,3 +1,4 @@
+import json
 import runpy
 import sys
 from pathlib import Path
@@ -130,11 +131,16 @@ def test_seed_groups_versus_sets_a_rerun_cell_against_the_first_on_common_seeds(
     for seed, peak in [(0, 0.2), (1, 0.4), (5, 0.9)]:     # seed 5: not in the first cell
         fake_run(here, "point_maze", "friction_sampling", seed, [0.0, peak])
     cells = [str(d / "point_maze/friction_sampling") for d in (there, here)]
+    meta = Path(cells[1]) / "seed=1/meta.json"     # a run that recorded its machine
+    meta.write_text(json.dumps({**json.loads(meta.read_text()),
+                                "machine": {"torch": {"cpu_capability": "AVX512"}}}))
     first, rerun = main(cells + ["--versus"])
     assert "versus" not in first and rerun["versus"]["pairs"] == [(0, 0.6, 0.2), (1, 0.8, 0.4)]
+    assert rerun["versus"]["machines"] == {0: ("?", "?"), 1: ("?", "AVX512")}
     assert rerun["versus"]["difference"][0] == pytest.approx(-0.4)
     out = capsys.readouterr().out
-    assert "seed by seed (first cell's best -> this cell's):\n  0: 0.6 -> 0.2, 1: 0.8 -> 0.4" in out
+    assert ("seed by seed (first cell's best -> this cell's):\n"
+            "  0: 0.6 -> 0.2 (? -> ?), 1: 0.8 -> 0.4 (? -> AVX512)") in out
     assert "this - first, per-seed bests: -0.4 " in out
     assert "versus" not in main(cells)[1]
 
