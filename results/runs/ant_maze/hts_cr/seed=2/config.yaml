@@ -25,11 +25,13 @@ domain:
     min_interval: 5
   calibration:
     steps: 4000000
-    eval_every: 100000
+    cap: 12000000
+    eval_every: 200000
+    episodes: 30
   budgets:
     smoke: 4096
     quick: 3850000
-    paper: 10000000
+    long: 10000000
   ppo: {}
   rcg:
     episode_length: 2000
@@ -51,13 +53,16 @@ baseline:
   budget_multiplier: 10
   source_fraction: 0.0125
   target_fraction: 0.045
+  final_phases: scored
+  score_scale: 1
 noise:
   kind: none
 budget:
   name: quick
+  folder_suffix: ''
   eval_every: null
   evals: 20
-algo:
+ppo:
   learning_rate: 0.00025
   n_steps: 256
   batch_size: 256
@@ -74,6 +79,7 @@ algo:
   activation: tanh
   features_extractor: null
   normalize_reward: true
+schema: 2
 seed: 2
 workers: 8
 vec_env: dummy
