@@ -39,14 +39,14 @@ def runs_of(row: str) -> str:
 # paper values it sits beside).
 TABLES = {
     "sota": {
-        "title": "Comparison with the state of the art (paper Table 5), plus two teachers "
-                 "(ALP-GMM, SPDL), Uniform and target only",
+        "title": "Comparison with the state of the art (paper Table 5), plus three teachers "
+                 "(ALP-GMM, SPDL, PLR), Uniform and target only",
         "rows": [("friction_sampling", None), ("exponential", None),
                  ("hts_cr_best_score", "HTS-CR (best score)"), ("hts_cr", "HTS-CR (final run)"),
                  ("hts_cr_scores_x5_best_score", "HTS-CR, scores x5 (best score)"),
                  ("hts_cr_scores_x5", "HTS-CR, scores x5 (final run)"),
                  ("rcg", None), ("alp_gmm", None), ("spdl", None),
-                 ("uniform", None), ("target", None)],
+                 ("plr_shared", "PLR (shared)"), ("uniform", None), ("target", None)],
         "domains": DOMAINS, "groups": None, "open": True,
         # HTS-CR's search and final run cost 10 runs: 3 seeds where that is over 3 hours
         # of one core (results/README.md)
