@@ -48,7 +48,7 @@ tables: $(STAMP)  ## the paper's tables, the aggregate and the ablation claims (
 
 figures: $(STAMP)  ## learning curves from the same runs as tables, Figures 2 and 5, and predator-prey's seeds by group (from the archive)
 	$(PY) -m analysis.figures $(if $(RUNS),--runs $(RUNS)) --out results/figures
-	$(PY) scripts/seed_groups.py results/runs/predator_prey/friction_sampling results/runs/predator_prey/exponential \
+	$(PY) -m analysis.seed_groups results/runs/predator_prey/friction_sampling results/runs/predator_prey/exponential \
 	  --split 5 --out results/figures/predator_prey_seeds.png > /dev/null
 
 archive: $(STAMP)  ## copy finished runs' small files (and unfinished HTS-CR searches) to results/runs/, then make traces

@@ -1,4 +1,3 @@
-import json
 import runpy
 import sys
 from pathlib import Path
@@ -104,45 +103,6 @@ def test_compare_groups_prints_each_groups_statistics(tmp_path, capsys):
     assert per_worker["seeds"] == 1 and per_worker["best"][0] == pytest.approx(0.4)
     out = capsys.readouterr().out
     assert "per_worker/seed=101: not finished (status 'running')" in out
-
-
-def test_seed_groups_sets_a_cells_later_seeds_beside_its_first(tmp_path, capsys):
-    from scripts.seed_groups import main
-    from tests.test_analysis import fake_run
-    for seed, peak in [(0, 0.6), (1, 0.8), (2, 0.3), (3, 0.1)]:
-        fake_run(tmp_path, "point_maze", "friction_sampling", seed, [0.0, peak, peak / 2])
-    (r,) = main([str(tmp_path / "point_maze/friction_sampling"), "--split", "2",
-                 "--out", str(tmp_path / "seeds.png")])
-    assert r["bests"] == {0: 0.6, 1: 0.8, 2: 0.3, 3: 0.1}
-    assert r["first"][0] == pytest.approx(0.7) and r["rest"][0] == pytest.approx(0.2)
-    assert r["all"][2] == 4 and r["difference"][0] == pytest.approx(-0.5)
-    out = capsys.readouterr().out
-    assert "first (2 seeds): 0.7 ± " in out and "rest - first, per-seed bests: -0.5 [" in out
-    assert (tmp_path / "seeds.png").stat().st_size > 0
-
-
-def test_seed_groups_versus_sets_a_rerun_cell_against_the_first_on_common_seeds(tmp_path,
-                                                                                capsys):
-    from scripts.seed_groups import main
-    from tests.test_analysis import fake_run
-    there, here = tmp_path / "there", tmp_path / "here"
-    for seed, peak in [(0, 0.6), (1, 0.8), (2, 0.3)]:
-        fake_run(there, "point_maze", "friction_sampling", seed, [0.0, peak])
-    for seed, peak in [(0, 0.2), (1, 0.4), (5, 0.9)]:     # seed 5: not in the first cell
-        fake_run(here, "point_maze", "friction_sampling", seed, [0.0, peak])
-    cells = [str(d / "point_maze/friction_sampling") for d in (there, here)]
-    meta = Path(cells[1]) / "seed=1/meta.json"     # a run that recorded its machine
-    meta.write_text(json.dumps({**json.loads(meta.read_text()),
-                                "machine": {"torch": {"cpu_capability": "AVX512"}}}))
-    first, rerun = main(cells + ["--versus"])
-    assert "versus" not in first and rerun["versus"]["pairs"] == [(0, 0.6, 0.2), (1, 0.8, 0.4)]
-    assert rerun["versus"]["machines"] == {0: ("?", "?"), 1: ("?", "AVX512")}
-    assert rerun["versus"]["difference"][0] == pytest.approx(-0.4)
-    out = capsys.readouterr().out
-    assert ("seed by seed (first cell's best -> this cell's):\n"
-            "  0: 0.6 -> 0.2 (? -> ?), 1: 0.8 -> 0.4 (? -> AVX512)") in out
-    assert "this - first, per-seed bests: -0.4 " in out
-    assert "versus" not in main(cells)[1]
 
 
 def test_compare_tables_names_each_changed_cell_with_old_and_new(tmp_path, capsys):

@@ -1,6 +1,6 @@
 """A cell's seeds in two groups side by side: are its first seeds typical of the next?
 
-    python scripts/seed_groups.py results/runs/predator_prey/friction_sampling \\
+    python -m analysis.seed_groups results/runs/predator_prey/friction_sampling \\
         results/runs/predator_prey/exponential --split 5 --out results/figures/predator_prey_seeds.png
 
 For each CELL (a folder of ``seed=<n>`` run folders): every seed's best evaluation, then
@@ -87,7 +87,7 @@ def plot(rows: list[dict], split: int, out: Path) -> None:
         ax.legend(keep.values(), keep.keys(), fontsize=8, frameon=False)
         cell = Path(r["cell"])
         ax.set(title=f"{cell.parent.name}/{cell.name}", xlabel="env steps", ylabel="evaluation")
-    fig.suptitle("Each seed's evaluation curve, by seed group (scripts/seed_groups.py)", fontsize=9)
+    fig.suptitle("Each seed's evaluation curve, by seed group (analysis/seed_groups.py)", fontsize=9)
     out.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(out, dpi=120)
     plt.close(fig)
