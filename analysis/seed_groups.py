@@ -20,12 +20,12 @@ record), and the Welch interval of the difference of their per-seed bests.
 from __future__ import annotations
 
 import argparse
-import json
 import math
 from pathlib import Path
 
 from analysis.collect import collect
 from analysis.stats import best_performance, mean_ci, pm, welch
+from runner.io import read_json
 
 
 def cell_groups(cell: Path, split: int) -> dict:
@@ -47,7 +47,7 @@ def cell_groups(cell: Path, split: int) -> dict:
 def dispatch(run: Path) -> str:
     """The instruction set torch dispatched on the machine that trained ``run`` (``?``
     where its ``meta.json`` predates the machine record)."""
-    meta = json.loads((run / "meta.json").read_text())
+    meta = read_json(run / "meta.json")
     return (meta.get("machine") or {}).get("torch", {}).get("cpu_capability", "?")
 
 
