@@ -9,7 +9,11 @@ export MUJOCO_GL ?= disable
 RUNS    ?=
 # every archived run's traces (the shell's glob: after `make archive` has copied the new runs)
 TRACES   = $(PY) -m analysis.traces results/runs/*/*/seed=* --out results/traces.csv \
-           && $(PY) -m analysis.hts_cr_report results/runs/*/hts_cr*/seed=* --out results/hts_cr
+           && $(PY) -m analysis.hts_cr_report results/runs/*/hts_cr*/seed=* --out results/hts_cr \
+           && $(PY) -m analysis.teacher_report $(addprefix results/runs/*/,$(addsuffix /seed=*,$(QUARTERED))) \
+              --out results/teachers.csv
+# the methods whose training episodes analysis.teacher_report follows quarter by quarter (friction beside the teachers)
+QUARTERED := friction_sampling uniform alp_gmm spdl plr plr_shared
 # the domains whose budget calibrations results/calibration/ holds (make budgets)
 CALIBRATED := gridworld point_maze directional_point_maze ant_maze hfo predator_prey
 # the sweep plans `make status` reports on, the comparison first
@@ -58,7 +62,7 @@ archive: $(STAMP)  ## copy finished runs' small files (and unfinished HTS-CR sea
 restore: $(STAMP)  ## on a fresh machine: bring results/runs/ back into outputs/, so sweeps skip and continue
 	$(PY) -m analysis.archive --restore
 
-traces: $(STAMP)  ## every archived run's peak, end, c and performance by quarter, target episodes and wall time (results/traces.csv); HTS-CR's scores, final runs and phases (results/hts_cr_*.csv)
+traces: $(STAMP)  ## every archived run's peak, end, c and performance by quarter, target episodes and wall time (results/traces.csv); HTS-CR's scores, final runs and phases (results/hts_cr_*.csv); the teachers' quarters (results/teachers.csv)
 	$(TRACES)
 
 plans: $(STAMP)  ## each table's sweeps (results/plans/, conf/experiment/table_*.yaml) from its spec in analysis/layout.py

@@ -41,6 +41,7 @@ from pathlib import Path
 
 from analysis.collect import ARCHIVE_DIGITS as DIGITS
 from runner.folder import run_folders, trained_otherwise
+from runner.io import read_meta
 
 KEEP = ("config.yaml", "meta.json", "eval.csv", "rcg.csv", "hts_cr_search.csv")
 SUB_KEEP = ("config.yaml", "meta.json", "eval.csv")
@@ -49,15 +50,8 @@ THIN = {"curriculum.csv": ["step", "worker", "complexity", "performance"],
         "teacher.csv": None}
 
 
-def _meta(run: Path) -> dict:
-    try:
-        return json.loads((run / "meta.json").read_text())
-    except (OSError, json.JSONDecodeError):
-        return {}
-
-
 def _status(run: Path) -> str | None:
-    return _meta(run).get("status")
+    return (read_meta(run) or {}).get("status")
 
 
 def _copy(src: Path, dst: Path, names) -> int:
@@ -147,7 +141,7 @@ def archive(src: Path, dst: Path, legacy_to: Path | None = None) -> dict:
             counts["unchanged"] += 1
             continue
         if _trains_otherwise(run, dst / rel):
-            started, copy_started = (_meta(r).get("start_time") for r in (run, dst / rel))
+            started, copy_started = ((read_meta(r) or {}).get("start_time") for r in (run, dst / rel))
             if started and copy_started and started < copy_started:   # ISO times, UTC
                 counts["older"] += 1
                 continue

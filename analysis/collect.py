@@ -28,6 +28,7 @@ import runner.methods  # noqa: F401 - each method declares the domain blocks it 
 from analysis.layout import BEST_SCORE
 from runner.folder import is_replaced
 from runner.identity import differences
+from runner.io import read_meta
 
 COLUMNS = ["domain", "method", "baseline", "progression", "formulation", "workers", "noise",
            "seed", "step", "metric", "run"]
@@ -261,10 +262,7 @@ def difference(a: Path, b: Path) -> str | None:
     ``eval.csv``), or None when they are the same run; the thinned logs of an archive
     and the reporting keys of their configs are not compared."""
     def commit(p):
-        try:
-            return json.loads((p / "meta.json").read_text()).get("git_commit")
-        except (OSError, json.JSONDecodeError):
-            return None
+        return (read_meta(p) or {}).get("git_commit")
     if commit(a) != commit(b):
         return f"commit {commit(a)} vs {commit(b)}"
     changed = differences(*(OmegaConf.to_container(OmegaConf.load(p / "config.yaml"),

@@ -36,7 +36,7 @@ from omegaconf import OmegaConf
 REPO = Path(__file__).resolve().parents[1]
 
 from runner.folder import run_folders, wall_whole
-from runner.io import now, read_json
+from runner.io import now, read_meta
 
 ROOTS = (REPO / "outputs", REPO / "results" / "runs")
 
@@ -115,13 +115,6 @@ def planned(plans: list[Path]) -> list[tuple[Path, str | None, float, object]]:
     return out
 
 
-def _read_meta(folder: Path) -> dict | None:
-    try:
-        return read_json(folder / "meta.json")
-    except (OSError, ValueError):
-        return None
-
-
 def progress(folder: Path, meta: dict, scale: float = 1.0) -> tuple[str, float]:
     """How far an unfinished run got, in words, and the fraction of it still to train
     (an HTS-CR search: of its ``scale`` budgets, from the env steps its finished scores
@@ -153,7 +146,7 @@ def state(rel: Path, roots, cfg=None) -> tuple[str, dict | None, Path | None]:
     from runner.methods import METHODS
     found, other = [], None
     for root in roots:
-        meta = _read_meta(Path(root) / rel)
+        meta = read_meta(Path(root) / rel)
         if meta is not None and cfg is not None and trained_otherwise(cfg, Path(root) / rel):
             if meta.get("status") == "finished" or other is None:
                 other = meta

@@ -50,6 +50,16 @@ def read_json(path: Path):
     return json.loads(Path(path).read_text())
 
 
+def read_meta(folder: Path) -> dict | None:
+    """A run folder's ``meta.json``, or None where the folder has none or it is not valid
+    JSON (a folder that is not a run yet): the tolerant reader the archive and the status
+    share; :func:`read_json` raises instead."""
+    try:
+        return read_json(Path(folder) / "meta.json")
+    except (OSError, ValueError):
+        return None
+
+
 class CsvLog:
     """A CSV whose every append is whole lines in one write, flushed and fsynced.
 

@@ -8,8 +8,8 @@ progression), so the episodes are the same and only the wrapper's own work diffe
     python scripts/bench_ppo.py [--steps 20480] [--repeats 3]
 
 Then each teacher's overhead per step: whole runs (``runner.run.run``, the runner's own
-training with its logs and, for PLR, its episode scoring) of Uniform, ALP-GMM, SPDL and
-PLR on the grid world, alternated, each evaluated once at its end; their median steps/s
+training with its logs and, for PLR, its episode scoring) of Uniform, friction, ALP-GMM,
+SPDL and PLR (per worker and shared) on the grid world, alternated, each evaluated once at its end; their median steps/s
 and the ratio to Uniform's (the same draws' cost without a teacher).
 """
 
@@ -70,7 +70,7 @@ def main(argv=None):
     teachers(args.steps, args.repeats)
 
 
-TEACHERS = ("uniform", "alp_gmm", "spdl", "plr")
+TEACHERS = ("uniform", "friction_sampling", "alp_gmm", "spdl", "plr", "plr_shared")
 
 
 def teachers(steps: int, repeats: int, domain: str = "gridworld") -> dict:
@@ -89,9 +89,9 @@ def teachers(steps: int, repeats: int, domain: str = "gridworld") -> dict:
                 run(cfg, Path(tmp) / f"{m}_{k}", quiet=True)
                 runs[m].append(steps / (time.perf_counter() - t0))
     rates = {m: statistics.median(v) for m, v in runs.items()}
-    print(f"{'teacher':<14}{'steps/s':>14}{'vs uniform':>17}   ({domain}, whole runs)")
+    print(f"{'teacher':<18}{'steps/s':>10}{'vs uniform':>17}   ({domain}, whole runs)")
     for m, r in rates.items():
-        print(f"{m:<14}{r:>14,.0f}{r / rates['uniform']:>17.3f}")
+        print(f"{m:<18}{r:>10,.0f}{r / rates['uniform']:>17.3f}")
     return rates
 
 

@@ -325,3 +325,28 @@ def test_seed_groups_versus_sets_a_rerun_cell_against_the_first_on_common_seeds(
             "  0: 0.6 -> 0.2 (? -> ?), 1: 0.8 -> 0.4 (? -> AVX512)") in out
     assert "this - first, per-seed bests: -0.4 " in out
     assert "versus" not in main(cells)[1]
+
+
+def test_teacher_report_counts_each_quarters_episodes_near_the_target_and_plrs_buffer(tmp_path,
+                                                                                      capsys):
+    from analysis.teacher_report import main
+    run = fake_run(tmp_path, "point_maze", "plr_shared", 0, [0.0, 0.5])      # T = 1000 steps
+    (run / "meta.json").write_text(json.dumps({"status": "finished", "total_steps": 1000}))
+    (run / "curriculum.csv").write_text(                  # two halves, two episodes each
+        "step,worker,complexity,performance\n"
+        "100,0,0.2,0\n400,1,0.95,1\n600,0,0.9,0\n999,1,0.95,1\n")
+    (run / "teacher.csv").write_text(
+        "step,worker,episodes,levels,replayed_share,score_q10,score_q50,score_q90,mean_c,sd_c\n"
+        "250,shared,1,1,0,0.1,0.2,0.3,0.2,0\n400,shared,3,2,1,0.1,0.4,0.5,0.5,0.3\n"
+        "1000,shared,2,3,0.5,0.1,0.6,0.9,0.6,0.2\n")
+    df = main([str(run), "--parts", "2", "--out", str(tmp_path / "t.csv")])
+    first, second = df.to_dict("records")
+    assert (first["episodes"], first["mean_c"]) == (2, pytest.approx(0.575))
+    assert (first["near_share"], first["near_performance"]) == (0.5, 1.0)
+    assert (second["near_share"], second["near_performance"]) == (1.0, 0.5)
+    # replays weighted by the rollouts' episodes (0 of 1, 3 of 3); the buffer at the end
+    assert first["replayed"] == pytest.approx(0.75) and first["buffer_c"] == 0.5
+    assert second["replayed"] == 0.5 and second["score_median"] == 0.6
+    with pytest.raises(SystemExit):
+        main([str(run), "--high", "0"])
+    assert "--high must be in (0, 1]" in capsys.readouterr().err

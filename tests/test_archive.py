@@ -221,6 +221,16 @@ def test_the_committed_hts_cr_report_is_what_the_archive_gives(tmp_path, monkeyp
         assert got == (REPO / f"results/hts_cr_{name}.csv").read_text(), f"{name}: make traces"
 
 
+def test_the_committed_teacher_quarters_are_what_the_archive_gives(tmp_path, monkeypatch):
+    """``results/teachers.csv`` is generated (``make traces``, the methods of its QUARTERED)."""
+    from analysis.teacher_report import main
+    monkeypatch.chdir(REPO)
+    quartered = re.search(r"^QUARTERED := (.+)$", Path("Makefile").read_text(), re.M).group(1)
+    runs = [p for m in quartered.split() for p in Path("results/runs").glob(f"*/{m}/seed=*")]
+    main([*map(str, runs), "--out", str(tmp_path / "teachers.csv")])
+    assert (tmp_path / "teachers.csv").read_text() == Path("results/teachers.csv").read_text()
+
+
 def test_the_committed_tables_are_regenerated_from_the_committed_archive(tmp_path, monkeypatch):
     """``make tables`` from results/runs/ alone (a fresh clone) gives the committed
     results/runs.csv, byte for byte, so it leaves the tree clean, and the committed
