@@ -19,7 +19,7 @@ import numpy as np  # noqa: E402
 
 from analysis.collect import (CONF, add_runs_argument, default_sources,  # noqa: E402
                               load_for_cli, repo_config)
-from analysis.layout import BEST_SCORE, TABLES, table_runs  # noqa: E402
+from analysis.layout import BEST_SCORE, TABLES, runs_of, table_runs  # noqa: E402
 from analysis.stats import curves, final_performance, mean_ci  # noqa: E402
 from analysis.tables import domain_info, resolve, scale_of  # noqa: E402
 from curriculum.noise import make_noise  # noqa: E402
@@ -40,6 +40,15 @@ CAPTION = ("Lines: the mean evaluation over seeds (seed count in the legend); ba
            "score dotted across (the level HTS-CR reports of itself).")
 
 
+def method_colors(rows: list[str]) -> dict:
+    """One colour per table row, distinct across the methods whose runs the rows read: a
+    search's best-score row (dotted) takes its final run's colour (dashed); past ten
+    methods, tab20's twenty colours."""
+    keys = list(dict.fromkeys(map(runs_of, rows)))
+    palette = plt.get_cmap("tab10" if len(keys) <= 10 else "tab20").colors
+    return {row: palette[keys.index(runs_of(row))] for row in rows}
+
+
 def learning_curves(df, name: str, spec: dict, out: Path, columns: int = 3) -> list[Path]:
     """One panel per domain in a grid of ``columns``, one legend for all of them below
     the panels, and a caption saying what the lines, bands and dashes are."""
@@ -53,14 +62,15 @@ def learning_curves(df, name: str, spec: dict, out: Path, columns: int = 3) -> l
     fig, axes = plt.subplots(rows, cols, figsize=(4.4 * cols, 3.3 * rows + 1.3),
                              squeeze=False, constrained_layout=True)
     handles = {}
+    colors = method_colors([m for m, _ in spec["rows"]])
     for ax, domain in zip(axes.flat, domains):
         info = domain_info(df, domain)
         k = scale_of(info)
-        for i, (method, label) in enumerate(spec["rows"]):
+        for method, label in spec["rows"]:
             sub = df[(df.domain == domain) & (df.method == method)]
             if sub.empty:
                 continue
-            color = f"C{i % 10}"
+            color = colors[method]
             if method.endswith(BEST_SCORE):
                 # HTS-CR's best score, a level (the paper's dashed line), dotted across
                 level, _, n, _ = final_performance(sub)

@@ -37,6 +37,10 @@ def run_quarters(run: Path, parts: int = 4, high: float = 0.9) -> list[dict]:
     plr = "replayed_share" in teacher
     if plr:
         teacher["part"] = np.minimum(teacher.step * parts // total, parts - 1).astype(int)
+        # ``episodes`` counts a teacher's finished episodes so far; those finished in a
+        # rollout are the levels it drew there (a reset draws as an episode ends), the
+        # weights of its ``replayed_share`` (empty for a rollout that drew none)
+        teacher["drawn"] = teacher.groupby("worker").episodes.diff().fillna(teacher.episodes)
     rows = []
     for part in range(parts):
         here = cur.part == part
@@ -49,8 +53,9 @@ def run_quarters(run: Path, parts: int = 4, high: float = 0.9) -> list[dict]:
             t = teacher[teacher.part == part]
             # the buffer's figures at the quarter's last logged rollout (one row per teacher)
             last = t[t.step == t.step.max()] if len(t) else t
-            row["replayed"] = float(np.average(t.replayed_share, weights=t.episodes)) \
-                if t.episodes.sum() else np.nan
+            drew = t[t.replayed_share.notna() & (t.drawn > 0)]
+            row["replayed"] = float(np.average(drew.replayed_share, weights=drew.drawn)) \
+                if len(drew) else np.nan
             for col in ("mean_c", "sd_c", "score_q50"):
                 row[PLR_COLUMNS[col]] = float(last[col].mean()) if len(last) else np.nan
         rows.append(row)

@@ -337,16 +337,28 @@ def test_teacher_report_counts_each_quarters_episodes_near_the_target_and_plrs_b
         "100,0,0.2,0\n400,1,0.95,1\n600,0,0.9,0\n999,1,0.95,1\n")
     (run / "teacher.csv").write_text(
         "step,worker,episodes,levels,replayed_share,score_q10,score_q50,score_q90,mean_c,sd_c\n"
-        "250,shared,1,1,0,0.1,0.2,0.3,0.2,0\n400,shared,3,2,1,0.1,0.4,0.5,0.5,0.3\n"
-        "1000,shared,2,3,0.5,0.1,0.6,0.9,0.6,0.2\n")
+        "250,shared,1,1,0,0.1,0.2,0.3,0.2,0\n400,shared,4,2,1,0.1,0.4,0.5,0.5,0.3\n"
+        "700,shared,4,2,,0.1,0.4,0.5,0.5,0.3\n1000,shared,6,3,0.5,0.1,0.6,0.9,0.6,0.2\n")
     df = main([str(run), "--parts", "2", "--out", str(tmp_path / "t.csv")])
     first, second = df.to_dict("records")
     assert (first["episodes"], first["mean_c"]) == (2, pytest.approx(0.575))
     assert (first["near_share"], first["near_performance"]) == (0.5, 1.0)
     assert (second["near_share"], second["near_performance"]) == (1.0, 0.5)
-    # replays weighted by the rollouts' episodes (0 of 1, 3 of 3); the buffer at the end
+    # replays weighted by the levels each rollout drew (0 of 1, 3 of 3; none at 700: its
+    # share is empty); the buffer at the quarter's end
     assert first["replayed"] == pytest.approx(0.75) and first["buffer_c"] == 0.5
     assert second["replayed"] == 0.5 and second["score_median"] == 0.6
     with pytest.raises(SystemExit):
         main([str(run), "--high", "0"])
     assert "--high must be in (0, 1]" in capsys.readouterr().err
+
+
+def test_every_method_of_a_figure_has_its_own_colour_and_a_search_one_for_both_rows():
+    from analysis.figures import method_colors
+    from analysis.layout import TABLES
+    rows = [m for m, _ in TABLES["sota"]["rows"]]
+    colors = method_colors(rows)
+    assert colors["hts_cr_best_score"] == colors["hts_cr"]
+    assert len(set(colors.values())) == len({m.removesuffix("_best_score") for m in rows})
+    many = method_colors([f"m{i}" for i in range(12)])     # past tab10's ten
+    assert len(set(many.values())) == 12
