@@ -20,23 +20,24 @@ import numpy as np
 import pandas as pd
 
 from analysis.collect import at_archive_precision, run_file
+from analysis.traces import budget_part, run_where
 from runner.io import read_json
 
-PLR_COLUMNS = {"replayed_share": "replayed", "mean_c": "buffer_c", "sd_c": "buffer_sd_c",
-               "score_q50": "score_median"}
+# PLR's buffer columns of ``teacher.csv`` -> this report's names
+BUFFER = {"mean_c": "buffer_c", "sd_c": "buffer_sd_c", "score_q50": "score_median"}
 
 
 def run_quarters(run: Path, parts: int = 4, high: float = 0.9) -> list[dict]:
     """One row per span of the run's budget (``total_steps`` in ``meta.json``)."""
     total = read_json(run / "meta.json")["total_steps"]
     cur = pd.read_csv(run_file(run, "curriculum.csv"))
-    cur["part"] = np.minimum(cur.step * parts // total, parts - 1).astype(int)
+    cur["part"] = budget_part(cur.step, total, parts)
     near = at_archive_precision(cur.complexity) >= high
     log = run_file(run, "teacher.csv")
     teacher = pd.read_csv(log) if log is not None else pd.DataFrame()
     plr = "replayed_share" in teacher
     if plr:
-        teacher["part"] = np.minimum(teacher.step * parts // total, parts - 1).astype(int)
+        teacher["part"] = budget_part(teacher.step, total, parts)
         # ``episodes`` counts a teacher's finished episodes so far; those finished in a
         # rollout are the levels it drew there (a reset draws as an episode ends), the
         # weights of its ``replayed_share`` (empty for a rollout that drew none)
@@ -56,8 +57,8 @@ def run_quarters(run: Path, parts: int = 4, high: float = 0.9) -> list[dict]:
             drew = t[t.replayed_share.notna() & (t.drawn > 0)]
             row["replayed"] = float(np.average(drew.replayed_share, weights=drew.drawn)) \
                 if len(drew) else np.nan
-            for col in ("mean_c", "sd_c", "score_q50"):
-                row[PLR_COLUMNS[col]] = float(last[col].mean()) if len(last) else np.nan
+            for col, name in BUFFER.items():
+                row[name] = float(last[col].mean()) if len(last) else np.nan
         rows.append(row)
     return rows
 
@@ -65,9 +66,7 @@ def run_quarters(run: Path, parts: int = 4, high: float = 0.9) -> list[dict]:
 def report(runs: list[Path], parts: int = 4, high: float = 0.9) -> pd.DataFrame:
     rows = []
     for run in runs:
-        where = {"domain": run.parent.parent.name, "method": run.parent.name,
-                 "seed": int(run.name.split("=")[1])}
-        rows += [{**where, **r} for r in run_quarters(run, parts, high)]
+        rows += [{**run_where(run), **r} for r in run_quarters(run, parts, high)]
     return pd.DataFrame(rows).sort_values(["domain", "method", "seed", "quarter"])
 
 

@@ -23,6 +23,18 @@ from runner.folder import wall_whole
 from runner.io import read_json
 
 
+def budget_part(step: pd.Series, total: int, parts: int) -> pd.Series:
+    """Which of ``parts`` equal spans of a ``total``-step budget each env step falls in
+    (0-based; a step at the budget's end counts in the last)."""
+    return np.minimum((step * parts // total).astype(int), parts - 1)
+
+
+def run_where(run: Path) -> dict:
+    """A run folder's domain, method and seed, from its path (``<domain>/<method>/seed=N``)."""
+    return {"domain": run.parent.parent.name, "method": run.parent.name,
+            "seed": int(run.name.split("=")[1])}
+
+
 def run_traces(run: Path, parts: int = 4) -> dict:
     """One run's row. The budget is the run's ``total_steps`` (``meta.json``), cut into
     ``parts`` equal spans by the env step an episode ended at."""
@@ -38,8 +50,7 @@ def run_traces(run: Path, parts: int = 4) -> dict:
         return row
     total = meta["total_steps"]
     cur = pd.read_csv(cur_file)
-    span = np.minimum((cur.step * parts // total).astype(int), parts - 1)
-    by_part = cur.groupby(span)
+    by_part = cur.groupby(budget_part(cur.step, total, parts))
     for name, col in (("c", "complexity"), ("perf", "performance")):
         means = by_part[col].mean().reindex(range(parts))
         row.update({f"{name}_{i + 1}": float(v) for i, v in means.items()})
@@ -68,8 +79,7 @@ def main(argv=None) -> pd.DataFrame:
     if "first_target_step" in df:
         df = df.astype({"first_target_step": "Int64"})
     if args.out is not None:
-        where = pd.DataFrame([{"domain": r.parent.parent.name, "method": r.parent.name,
-                               "seed": int(r.name.split("=")[1])} for r in runs])
+        where = pd.DataFrame([run_where(r) for r in runs])
         table = pd.concat([where, df.drop(columns="run")], axis=1)
         table.sort_values(["domain", "method", "seed"]).to_csv(args.out, index=False,
                                                                 float_format="%.4g")

@@ -9,8 +9,9 @@ progression), so the episodes are the same and only the wrapper's own work diffe
 
 Then each teacher's overhead per step: whole runs (``runner.run.run``, the runner's own
 training with its logs and, for PLR, its episode scoring) of Uniform, friction, ALP-GMM,
-SPDL and PLR (per worker and shared) on the grid world, alternated, each evaluated once at its end; their median steps/s
-and the ratio to Uniform's (the same draws' cost without a teacher).
+SPDL and PLR (per worker and shared) on the grid world, alternated, each evaluated once at
+its end; their median steps/s and the ratio to Uniform's (the same draws' cost without a
+teacher).
 """
 
 from __future__ import annotations
