@@ -3,7 +3,7 @@ PY      := .venv/bin/python
 STAMP   := .venv/.installed
 export MUJOCO_GL ?= disable
 
-.PHONY: help install run test test-full bench tables figures archive restore plans traces budgets seed-plan status slurm-check clean
+.PHONY: help install run test test-full bench tables figures archive inflight restore plans traces budgets seed-plan status slurm-check clean
 # unset: outputs/ and its archive results/runs/ (a run in both counts once), or the
 # committed aggregate results/runs.csv where neither is there; or folders / a runs.csv
 RUNS    ?=
@@ -59,7 +59,10 @@ archive: $(STAMP)  ## copy finished runs' small files (and unfinished HTS-CR sea
 	$(PY) -m analysis.archive
 	$(TRACES)
 
-restore: $(STAMP)  ## on a fresh machine: bring results/runs/ back into outputs/, so sweeps skip and continue
+inflight: $(STAMP)  ## before a machine goes: unfinished runs' latest checkpoints (outputs/, calibration/) into results/inflight/ (commit it)
+	$(PY) -m analysis.archive --inflight
+
+restore: $(STAMP)  ## on a fresh machine: bring results/runs/ back into outputs/ and results/inflight/ to its trees, so sweeps skip, continue and resume
 	$(PY) -m analysis.archive --restore
 
 traces: $(STAMP)  ## every archived run's peak, end, c and performance by quarter, target episodes and wall time (results/traces.csv); HTS-CR's scores, final runs and phases (results/hts_cr_*.csv); the teachers' quarters (results/teachers.csv)

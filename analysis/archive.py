@@ -3,6 +3,7 @@
     python -m analysis.archive                 # outputs/ -> results/runs/ (commit it)
     python -m analysis.archive --restore       # results/runs/ -> outputs/ (a fresh machine)
     python -m analysis.archive --calibration   # calibration/ -> results/calibration/
+    python -m analysis.archive --inflight      # unfinished runs' checkpoints -> results/inflight/
 
 The archive holds each run's small files: ``config.yaml``, ``meta.json``, ``eval.csv``
 and RCG's ``rcg.csv`` / HTS-CR's ``hts_cr_search.csv``, and, thinned and gzipped, its
@@ -29,6 +30,15 @@ beside the new run's. Keep an older archived copy elsewhere first where it is st
 (as ``results/archive/gridworld_1M/`` keeps the grid world's runs at 1M). A run that
 started before the copy's (an ``outputs/`` of a stale checkout) never replaces it: it is
 left out and counted as older.
+
+A run longer than a machine lasts (the ant at its plateau budget, a calibration) is kept
+in flight with ``--inflight``: each unfinished run's latest checkpoint, with its config,
+meta and whole logs (gzipped), goes to ``results/inflight/outputs/`` (from ``outputs/``)
+or ``results/inflight/calibration/`` (from ``calibration/``), 0.4 MB for the ant, and
+``--restore`` brings it back where the machine has none as far, so the relaunched sweep
+resumes it exactly (``tests/test_archive.py``). The tables never read it; a copy goes
+once its run has finished, in either tree or in the archive. HTS-CR searches keep their
+finished scores instead (above).
 """
 
 from __future__ import annotations
@@ -41,6 +51,7 @@ from pathlib import Path
 
 from analysis.collect import ARCHIVE_DIGITS as DIGITS
 from runner.folder import run_folders, trained_otherwise
+from runner.io import write_atomic
 from runner.io import read_meta
 
 KEEP = ("config.yaml", "meta.json", "eval.csv", "rcg.csv", "hts_cr_search.csv")
@@ -193,19 +204,145 @@ def archive_calibration(src: Path, dst: Path, old_to: Path) -> int:
     return done
 
 
+# unfinished runs' latest checkpoints, by the tree they came from (never read by the tables)
+INFLIGHT = Path("results/inflight")
+TREES = {"outputs": "*/*/seed=*", "calibration": "*/uniform/seed=*"}
+# what a resume reads beside its checkpoint: kept as they are, or whole and gzipped
+INFLIGHT_KEEP = ("config.yaml", "meta.json", "eval.csv", "rcg.csv")
+INFLIGHT_GZIP = ("curriculum.csv", "teacher.csv")
+
+
+def _latest(run: Path) -> Path | None:
+    """The checkpoint folder ``ckpt/latest`` names, where it is there."""
+    pointer = run / "ckpt" / "latest"
+    if not pointer.exists():
+        return None
+    folder = run / "ckpt" / pointer.read_text().strip()
+    return folder if folder.is_dir() else None
+
+
+def _step(run: Path) -> int:
+    """The env step of a run's latest checkpoint (-1: none)."""
+    latest = _latest(run)
+    return int(latest.name.split("_")[-1]) if latest else -1
+
+
+def _finished(*folders: Path) -> bool:
+    return any(_status(f) == "finished" for f in folders)
+
+
+def _gzip(src: Path, dst: Path, unzip: bool = False) -> None:
+    """``src`` gzipped into ``dst`` (no time stamp: the same bytes give the same file), or
+    with ``unzip`` the other way."""
+    import gzip
+    with (gzip.open(src, "rb") if unzip else open(src, "rb")) as f, \
+            (open(dst, "wb") if unzip else gzip.GzipFile(dst, "wb", mtime=0)) as z:
+        shutil.copyfileobj(f, z)
+
+
+def _keep_inflight(run: Path, copy: Path) -> int:
+    """``run``'s meta, its latest checkpoint and then its logs (so they hold every row the
+    checkpoint counts) into ``copy``, gzipped (the workers' pickled physics shrink 20-fold),
+    replacing it whole once the checkpoint loads."""
+    from runner.checkpoint import _loadable
+    tmp = copy.with_name(copy.name + ".tmp")
+    for attempt in range(3):   # the run may rotate its checkpoints while they are copied
+        shutil.rmtree(tmp, ignore_errors=True)
+        _copy(run, tmp, INFLIGHT_KEEP)
+        latest = _latest(run)
+        try:
+            shutil.copytree(latest, tmp / "raw")
+            break
+        except (OSError, TypeError):
+            if attempt == 2:
+                raise
+    _loadable(tmp / "raw")   # a damaged checkpoint never replaces a copy
+    (tmp / "ckpt" / latest.name).mkdir(parents=True)
+    for f in (tmp / "raw").iterdir():
+        _gzip(f, tmp / "ckpt" / latest.name / f"{f.name}.gz")
+    shutil.rmtree(tmp / "raw")
+    write_atomic(tmp / "ckpt" / "latest", latest.name + "\n")
+    for name in INFLIGHT_GZIP:
+        if (run / name).exists():
+            _gzip(run / name, tmp / f"{name}.gz")
+    shutil.rmtree(copy, ignore_errors=True)
+    tmp.rename(copy)
+    return sum(p.stat().st_size for p in copy.rglob("*") if p.is_file())
+
+
+def archive_inflight(trees: dict[str, Path], dst: Path = INFLIGHT,
+                     done: Path | None = None) -> dict:
+    """Each unfinished run of ``trees`` (``TREES``' names -> folders) that has a checkpoint
+    (not an HTS-CR search) into ``dst/<tree>/``, where its copy there is older; a copy
+    whose run has finished (in its tree, or archived in ``done``) is removed."""
+    counts = {"kept": 0, "unchanged": 0, "dropped": 0, "bytes": 0}
+    for tree, src in trees.items():
+        for run in run_folders(src, TREES[tree]):
+            rel = run.relative_to(src)
+            copy = dst / tree / rel
+            if _finished(run) or (run / "hts_cr_search.csv").exists() or _latest(run) is None:
+                continue
+            if _step(copy) >= _step(run):
+                counts["unchanged"] += 1
+                continue
+            counts["bytes"] += _keep_inflight(run, copy)
+            counts["kept"] += 1
+        for copy in run_folders(dst / tree, TREES[tree]):
+            rel = copy.relative_to(dst / tree)
+            if _finished(src / rel, *([done / rel] if done and tree == "outputs" else [])):
+                shutil.rmtree(copy)
+                counts["dropped"] += 1
+    return counts
+
+
+def restore_inflight(trees: dict[str, Path], src: Path = INFLIGHT) -> dict:
+    """Each copy of ``src/<tree>/`` into its tree's folder where that holds the run neither
+    finished nor checkpointed as far, unzipped, so a relaunch resumes it."""
+    counts = {"restored": 0, "present": 0}
+    for tree, dst in trees.items():
+        for copy in run_folders(src / tree, TREES[tree]):
+            target = dst / copy.relative_to(src / tree)
+            if _finished(target) or _step(target) >= _step(copy):
+                counts["present"] += 1
+                continue
+            latest = _latest(copy)
+            (target / "ckpt" / latest.name).mkdir(parents=True, exist_ok=True)
+            for f in latest.iterdir():
+                _gzip(f, target / "ckpt" / latest.name / f.name.removesuffix(".gz"), unzip=True)
+            _copy(copy, target, INFLIGHT_KEEP)
+            for name in INFLIGHT_GZIP:
+                if (copy / f"{name}.gz").exists():
+                    _gzip(copy / f"{name}.gz", target / name, unzip=True)
+            write_atomic(target / "ckpt" / "latest", latest.name + "\n")
+            counts["restored"] += 1
+    return counts
+
+
 def main(argv=None) -> dict:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--restore", action="store_true", help="archive -> outputs")
     ap.add_argument("--calibration", action="store_true",
                     help="calibration/ -> results/calibration/ (an earlier calibration of a "
                          "domain, without config.yaml, to results/archive/calibration_v1/)")
+    ap.add_argument("--inflight", action="store_true",
+                    help="unfinished runs' latest checkpoints (outputs/, calibration/) -> "
+                         "results/inflight/ (--restore brings them back)")
     ap.add_argument("--outputs", type=Path, default=Path("outputs"))
+    ap.add_argument("--calibrations", type=Path, default=Path("calibration"),
+                    help="the calibration runs' folder (calibration/)")
     ap.add_argument("--archive", type=Path, default=Path("results/runs"))
     ap.add_argument("--fixed-finals", type=Path, default=FIXED_FINALS,
                     help="where older-layout HTS-CR final runs go once replaced")
     args = ap.parse_args(argv)
+    trees = {"outputs": args.outputs, "calibration": args.calibrations}
+    if args.inflight and not args.restore:
+        c = archive_inflight(trees, done=args.archive)
+        print(f"kept {c['kept']} unfinished runs' latest checkpoints in {INFLIGHT} "
+              f"({c['unchanged']} there as far already; {c['dropped']} copies of runs "
+              f"since finished removed; {c['bytes'] / 1e6:.1f} MB written)")
+        return c
     if args.calibration:
-        n = archive_calibration(Path("calibration"), Path("results/calibration"),
+        n = archive_calibration(args.calibrations, Path("results/calibration"),
                                 Path("results/archive/calibration_v1"))
         print(f"archived {n} finished calibration runs into results/calibration")
         return {"calibration": n}
@@ -213,6 +350,9 @@ def main(argv=None) -> dict:
         c = restore(args.archive, args.outputs)
         print(f"restored {c['restored']} runs into {args.outputs} "
               f"({c['present']} there already)")
+        c["inflight"] = restore_inflight(trees)["restored"]
+        print(f"restored {c['inflight']} unfinished runs from {INFLIGHT} to their latest "
+              f"checkpoint: a relaunch resumes them")
     else:
         c = archive(args.outputs, args.archive, legacy_to=args.fixed_finals)
         total = sum(p.stat().st_size for p in args.archive.rglob("*") if p.is_file())

@@ -1,5 +1,6 @@
-"""Where a sweep stands, from each run folder's ``meta.json`` under ``outputs/`` and the
-archive ``results/runs/`` (a run in both counts once):
+"""Where a sweep stands, from each run folder's ``meta.json`` under ``outputs/``, the
+archive ``results/runs/`` and the runs kept in flight, ``results/inflight/outputs/`` (a run
+in several counts once):
 
     python -m analysis.status [roots ...]                  # every run found
     python -m analysis.status --plan results/plans/*.txt   # what each plan has left
@@ -38,7 +39,8 @@ REPO = Path(__file__).resolve().parents[1]
 from runner.folder import run_folders, wall_whole
 from runner.io import now, read_meta
 
-ROOTS = (REPO / "outputs", REPO / "results" / "runs")
+# the runs here, the archive's, and the unfinished runs kept in flight (``make inflight``)
+ROOTS = (REPO / "outputs", REPO / "results" / "runs", REPO / "results" / "inflight" / "outputs")
 
 
 @dataclass
@@ -327,8 +329,8 @@ def report(plans: list[Path], roots=ROOTS) -> str:
     per_step = _per_step(overall)
     parts = ["# Where the sweeps stand\n",
              f"Written by `make status` (`analysis/status.py`) at {now()} from the run "
-             "folders under `outputs/` and `results/runs/`; each plan file holds its sweep "
-             "commands. Core-hours at a core per run.\n"]
+             "folders under `outputs/`, `results/runs/` and `results/inflight/outputs/`; "
+             "each plan file holds its sweep commands. Core-hours at a core per run.\n"]
     for p in plans:
         name = p.resolve().relative_to(REPO) if p.resolve().is_relative_to(REPO) else p
         parts += [f"## {p.stem} (`{name}`)\n",

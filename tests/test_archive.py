@@ -13,7 +13,7 @@ import pytest
 from analysis import tables
 from analysis.collect import collect, load, run_file
 from analysis.archive import THIN, archive
-from tests.conftest import REPO
+from tests.conftest import REPO, stop_after
 from tests.test_analysis import fake_run, synthetic
 
 
@@ -267,3 +267,42 @@ def test_the_headline_names_the_runs_the_table_skipped():
     got = headline(table + "\n## Runs skipped\n\n- 2 runs under `r/a`: old budget\n").splitlines()
     assert got[3:] == ["", 'Not in the table (`results/tables/sota.md`, "Runs skipped"):',
                        "- 2 runs under `r/a`: old budget"]
+
+
+def test_an_unfinished_run_kept_in_flight_resumes_exactly_on_another_machine(tmp_path):
+    """``--inflight`` keeps a stopped run's latest checkpoint and whole logs; restored into
+    a fresh ``outputs/`` the relaunch finishes as a run never stopped, byte for byte, and
+    the copy goes once the run has finished."""
+    import runner.ppo as rp
+    from analysis.archive import archive_inflight, restore_inflight
+    from runner.compose import compose
+    from runner.run import run
+    from tests.test_resume import CASES
+    args = ["domain=gridworld", "method=friction_sampling", "budget=smoke", "seed=5",
+            "progress_bar=false", *CASES["gridworld"]]
+    rel = Path("gridworld/friction_sampling/seed=5")
+    run(compose(*args), tmp_path / "full", quiet=True)
+    with pytest.MonkeyPatch.context() as m:
+        stop_after(m, rp.Run, "save_checkpoint", 2)
+        with pytest.raises(KeyboardInterrupt):
+            run(compose(*args), tmp_path / "here" / rel, quiet=True)
+    kept = tmp_path / "inflight"
+    c = archive_inflight({"outputs": tmp_path / "here"}, kept)
+    assert c["kept"] == 1
+    copy = kept / "outputs" / rel
+    assert sorted(p.name for p in copy.iterdir()) == [
+        "ckpt", "config.yaml", "curriculum.csv.gz", "eval.csv", "meta.json"]
+    assert len(list((copy / "ckpt").glob("step_*"))) == 1   # the latest only
+    assert archive_inflight({"outputs": tmp_path / "here"}, kept)["unchanged"] == 1
+    # the first machine is gone: a fresh one restores the copy and resumes it
+    shutil.rmtree(tmp_path / "here")
+    assert restore_inflight({"outputs": tmp_path / "there"}, kept)["restored"] == 1
+    assert restore_inflight({"outputs": tmp_path / "there"}, kept)["present"] == 1
+    run(compose(*args), tmp_path / "there" / rel, quiet=True)
+    for name in ("curriculum.csv", "eval.csv"):
+        assert (tmp_path / "there" / rel / name).read_bytes() == \
+            (tmp_path / "full" / name).read_bytes(), name
+    assert json.loads((tmp_path / "there" / rel / "meta.json").read_text())["attempts"] == 2
+    # finished: its copy in flight is removed, and a restore no longer touches the run
+    assert archive_inflight({"outputs": tmp_path / "there"}, kept)["dropped"] == 1
+    assert not copy.exists()

@@ -15,6 +15,7 @@ from runner.config import validate
 from runner.hts_cr import Split, plan
 from runner.rcg import Walker, iteration_plan
 from runner.run import run
+from tests.conftest import stop_after
 
 
 def test_sample_nearby_on_gridworld_returns_reachable_non_terminal_states():
@@ -252,18 +253,10 @@ def test_interrupted_rcg_run_resumes(compose_cfg, tmp_path, monkeypatch):
     cfg = compose_cfg("domain=gridworld", "baseline=rcg", "budget=smoke", "total_steps=6144",
                       "checkpoint_every=1024", "baseline.iterations=3",
                       "baseline.n_states=300")
-    original, calls = rr.Run.after_rollout, {"n": 0}
-
-    def crash(self, model):
-        original(self, model)
-        calls["n"] += 1
-        if calls["n"] == 4:
-            raise KeyboardInterrupt
-
-    monkeypatch.setattr(rr.Run, "after_rollout", crash)
-    with pytest.raises(KeyboardInterrupt):
-        run(cfg, tmp_path / "r")
-    monkeypatch.setattr(rr.Run, "after_rollout", original)
+    with monkeypatch.context() as m:
+        stop_after(m, rr.Run, "after_rollout", 4)
+        with pytest.raises(KeyboardInterrupt):
+            run(cfg, tmp_path / "r")
     run(cfg, tmp_path / "r")
     it = pd.read_csv(tmp_path / "r/rcg.csv")
     assert list(it.iteration) == list(range(1, len(it) + 1)) and len(it) == 3

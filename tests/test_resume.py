@@ -12,7 +12,7 @@ import time
 
 import pytest
 
-from tests.conftest import REPO
+from tests.conftest import REPO, stop_after
 
 CASES = {  # small budgets: a few rollouts on either side of the first checkpoint
     "gridworld": ["total_steps=20480", "checkpoint_every=4096", "eval_every=4096"],
@@ -87,19 +87,10 @@ def test_a_damaged_checkpoint_falls_back_to_the_one_before(tmp_path, damage):
     full = tmp_path / "full"
     run(compose(*args), full, quiet=True)
     out = tmp_path / "moved" / "stopped"  # in a folder other than the one it began in
-    original, saved = rp.Run.save_checkpoint, {"n": 0}
-
-    def stop_after_third(self, model):
-        original(self, model)
-        saved["n"] += 1
-        if saved["n"] == 3:
-            raise KeyboardInterrupt
-    rp.Run.save_checkpoint = stop_after_third
-    try:
+    with pytest.MonkeyPatch.context() as m:
+        stop_after(m, rp.Run, "save_checkpoint", 3)
         with pytest.raises(KeyboardInterrupt):
             run(compose(*args), tmp_path / "first", quiet=True)
-    finally:
-        rp.Run.save_checkpoint = original
     out.parent.mkdir()
     (tmp_path / "first").rename(out)
     ckpt = out / "ckpt"
