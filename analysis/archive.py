@@ -182,13 +182,15 @@ def restore(src: Path, dst: Path) -> dict:
     return counts
 
 
-def archive_calibration(src: Path, dst: Path, old_to: Path) -> int:
+def archive_calibration(src: Path, dst: Path, old_to: Path, unfinished: bool = False) -> int:
     """Each domain's finished calibration runs (``calibration/<d>/uniform/seed=*``) to
     ``dst/<d>/seed=*`` with their config, meta and evaluations; a domain's earlier
-    calibration there, of other runs, moves to ``old_to/<d>`` first."""
+    calibration there, of other runs, moves to ``old_to/<d>`` first. ``unfinished``: the
+    runs still training or stopped too (a calibration stopped once its plateau test has
+    passed; ``analysis.calibrate_budget`` decides it on the lengths it has reached)."""
     done = 0
     for run in run_folders(src, "*/uniform/seed=*"):
-        if _status(run) != "finished":
+        if _status(run) != "finished" and not unfinished:
             continue
         domain = run.parent.parent.name
         copy = dst / domain / run.name
@@ -324,6 +326,8 @@ def main(argv=None) -> dict:
     ap.add_argument("--calibration", action="store_true",
                     help="calibration/ -> results/calibration/ (an earlier calibration of a "
                          "domain, without config.yaml, to results/archive/calibration_v1/)")
+    ap.add_argument("--unfinished", action="store_true",
+                    help="with --calibration: the unfinished calibration runs too")
     ap.add_argument("--inflight", action="store_true",
                     help="unfinished runs' latest checkpoints (outputs/, calibration/) -> "
                          "results/inflight/ (--restore brings them back)")
@@ -343,8 +347,9 @@ def main(argv=None) -> dict:
         return c
     if args.calibration:
         n = archive_calibration(args.calibrations, Path("results/calibration"),
-                                Path("results/archive/calibration_v1"))
-        print(f"archived {n} finished calibration runs into results/calibration")
+                                Path("results/archive/calibration_v1"), args.unfinished)
+        print(f"archived {n} {'' if args.unfinished else 'finished '}calibration runs into "
+              "results/calibration")
         return {"calibration": n}
     if args.restore:
         c = restore(args.archive, args.outputs)

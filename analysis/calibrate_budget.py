@@ -14,6 +14,11 @@ of its last 3 evaluations), rounded up to a multiple of ``--round`` steps; the l
 itself where Uniform's final level is not above its first evaluation (nothing it learned
 lasted). A calibration that never plateaus gives its budget at the cap, and says so.
 
+A calibration still training (or stopped) is decided on the lengths it has reached: its
+evaluations up to a length are those its finished run would have, so a length that
+plateaus gives the finished run's budget; one that has not yet plateaued leaves it
+undecided until the run reaches the next length (``steps`` of the config: the cap).
+
 Calibrations whose training code (meta.json's ``code_hash``) is not today's are refused:
 ``--any-code`` reports on them without setting a budget."""
 
@@ -26,6 +31,7 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
+from omegaconf import OmegaConf
 from scipy import stats
 
 from analysis.stats import curves
@@ -90,10 +96,20 @@ def lengths(first: int, cap: int) -> list[int]:
     return [*out, cap]
 
 
-def calibrate(table: pd.DataFrame, first: int, cap: int, round_to: int = 50_000) -> dict:
+def calibrate(table: pd.DataFrame, first: int, cap: int, round_to: int = 50_000,
+              reach: int | None = None) -> dict:
     """The shortest length at which Uniform has learned (its final level above its first
-    evaluation) and plateaued, or the cap; the rule's budget on it."""
+    evaluation) and plateaued, or the cap; the rule's budget on it. ``reach``: the step
+    every seed's evaluations have reached when the calibration is unfinished (default:
+    the cap); a length past it is not tested and, if none before it passes, the result
+    is undecided (``quick`` None, ``next`` the length that would decide it)."""
+    reach = cap if reach is None else reach
+    test = None
     for n in lengths(first, cap):
+        if n > reach:
+            return {"quick": None, "length": None, "next": n, "plateau": test,
+                    "why": f"undecided: trained to {reach:,} of {cap:,} steps, the next "
+                           f"length tested {n:,}"}
         part = table[table.index <= n]
         test = plateau(part)
         mean = part.mean(axis=1)
@@ -107,22 +123,27 @@ def calibrate(table: pd.DataFrame, first: int, cap: int, round_to: int = 50_000)
     return res
 
 
-def load(folder: Path, any_code: bool) -> tuple[pd.DataFrame, dict]:
-    """The finished calibration runs' evaluations (step x seed) and their shared config."""
-    frames, configs, today = [], [], code_hash(REPO)
+def load(folder: Path, any_code: bool) -> tuple[pd.DataFrame, dict, int | None]:
+    """The calibration runs' evaluations (step x seed), their shared meta, and the step
+    every seed has reached if one of them is unfinished (None when all are finished; the
+    table is then cut there, so no seed's curve is held past its last evaluation)."""
+    frames, configs, today, reach = [], [], code_hash(REPO), None
     for run in run_folders(folder, "seed=*"):
         meta = read_json(run / "meta.json")
-        if meta.get("status") != "finished":
-            print(f"skipped {run}: not finished", file=sys.stderr)
-            continue
         if meta.get("code_hash") != today and not any_code:
             sys.exit(f"{run} trained with other code (code_hash {meta.get('code_hash')}, today "
                      f"{today}): rerun the calibration, or report on it with --any-code")
-        frames.append(pd.read_csv(run / "eval.csv").assign(seed=run.name))
+        evals = pd.read_csv(run / "eval.csv")
+        if meta.get("status") != "finished":
+            last = int(evals.step.max()) if len(evals) else 0
+            print(f"{run}: not finished, decided on its first {last:,} steps", file=sys.stderr)
+            reach = last if reach is None else min(reach, last)
+        frames.append(evals.assign(seed=run.name))
         configs.append(meta)
     if not frames:
-        sys.exit(f"no finished calibration run under {folder}")
-    return curves(pd.concat(frames)), configs[0]
+        sys.exit(f"no calibration run under {folder}")
+    table = curves(pd.concat(frames))
+    return (table if reach is None else table[table.index <= reach]), configs[0], reach
 
 
 def main(argv=None) -> dict:
@@ -134,22 +155,31 @@ def main(argv=None) -> dict:
     ap.add_argument("--any-code", action="store_true",
                     help="report on runs of other training code (sets no budget)")
     args = ap.parse_args(argv)
-    table, meta = load(args.folder, args.any_code)
+    table, meta, reach = load(args.folder, args.any_code)
     cap = int(table.index[-1])
+    config = run_folders(args.folder, "seed=*")[0] / "config.yaml"
+    config = OmegaConf.load(config) if config.exists() else None
+    if reach is not None:   # unfinished: the lengths run to the cap it trains to
+        cap = int(config.total_steps) if config is not None else cap
     first = args.first
     if first is None:
-        from omegaconf import OmegaConf
-        config = run_folders(args.folder, "seed=*")[0] / "config.yaml"
-        first = (int(OmegaConf.load(config).domain.calibration.steps) if config.exists()
-                 else cap)
-    res = calibrate(table, first=first, cap=cap, round_to=args.round_to)
+        first = int(config.domain.calibration.steps) if config is not None else cap
+    res = calibrate(table, first=first, cap=cap, round_to=args.round_to, reach=reach)
     mean, test = table.mean(axis=1), res["plateau"]
-    print(f"{args.folder}: {table.shape[1]} seeds ({', '.join(table.columns)}), to {cap:,} "
-          f"steps, code {meta.get('code_hash')}, commit {meta.get('git_commit')}")
-    print(f"  lengths tested {', '.join(f'{n:,}' for n in lengths(first, cap))}: "
-          f"{res['length']:,} {'plateaus' if test['passed'] else 'does not plateau'} "
-          f"(rise over its last third {test['rise']:+.3f}, 95% upper {test['rise_upper']:+.3f}, "
-          f"against {RISE:.0%} of the final level {test['final']:.3f}; {test['points']} evaluations)")
+    print(f"{args.folder}: {table.shape[1]} seeds ({', '.join(table.columns)}), to "
+          f"{int(table.index[-1]):,} steps{'' if reach is None else f' of {cap:,}, unfinished'}"
+          f", code {meta.get('code_hash')}, commit {meta.get('git_commit')}")
+    tested = [n for n in lengths(first, cap) if reach is None or n <= reach]
+    said = "" if test is None else (
+        f"{'plateaus' if test['passed'] else 'does not plateau'} (rise over its last third "
+        f"{test['rise']:+.3f}, 95% upper {test['rise_upper']:+.3f}, against {RISE:.0%} of the "
+        f"final level {test['final']:.3f}; {test['points']} evaluations)")
+    if res["length"] is None:
+        print(f"  lengths tested {', '.join(f'{n:,}' for n in tested) or 'none yet'}"
+              f"{f': {tested[-1]:,} ' + said if tested else ''}")
+        print(f"quick budget: {res['why']}")
+        return res
+    print(f"  lengths tested {', '.join(f'{n:,}' for n in tested)}: {res['length']:,} {said}")
     print(f"  mean evaluation: first {res['first']:.3f}, final level {res['final']:.3f} "
           f"(mean of the last 3), peak {mean.max():.3f} at {int(mean.idxmax()):,}")
     if res["reached"] is not None:

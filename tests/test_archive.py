@@ -306,3 +306,24 @@ def test_an_unfinished_run_kept_in_flight_resumes_exactly_on_another_machine(tmp
     # finished: its copy in flight is removed, and a restore no longer touches the run
     assert archive_inflight({"outputs": tmp_path / "there"}, kept)["dropped"] == 1
     assert not copy.exists()
+
+
+def test_a_stopped_calibration_is_archived_only_when_asked(tmp_path):
+    """``--calibration`` takes the finished calibration runs; ``--unfinished`` a stopped one
+    too (decided on the lengths it reached), and an older calibration without config.yaml
+    moves aside."""
+    from analysis.archive import archive_calibration
+    src, dst, old = tmp_path / "calibration", tmp_path / "results", tmp_path / "old"
+    for seed, status in ((100, "finished"), (101, "interrupted")):
+        run = src / f"ant_maze/uniform/seed={seed}"
+        run.mkdir(parents=True)
+        (run / "meta.json").write_text(json.dumps({"status": status}))
+        (run / "config.yaml").write_text("seed: %d\n" % seed)
+        (run / "eval.csv").write_text("step,metric\n0,0.0\n")
+    (dst / "ant_maze/seed=100").mkdir(parents=True)
+    (dst / "ant_maze/seed=100/eval.csv").write_text("step,metric\n")   # the earlier one
+    assert archive_calibration(src, dst, old) == 1
+    assert (old / "ant_maze/seed=100/eval.csv").exists()
+    assert sorted(p.name for p in (dst / "ant_maze").iterdir()) == ["seed=100"]
+    assert archive_calibration(src, dst, old, unfinished=True) == 1
+    assert sorted(p.name for p in (dst / "ant_maze").iterdir()) == ["seed=100", "seed=101"]

@@ -264,6 +264,33 @@ def test_the_plateau_test_passes_a_level_and_fails_a_rise_or_a_noisy_window():
     assert never["length"] == 4_000_000 and "failed calibration" in never["why"]
 
 
+def test_an_unfinished_calibration_is_decided_on_the_lengths_it_has_reached(tmp_path):
+    """A prefix of the finished calibration gives the finished one's budget once it has
+    reached a length that plateaus, and no budget before it."""
+    import json
+
+    from analysis.calibrate_budget import calibrate, load
+    late = _calibration_curves(lambda s: np.where(s < 1_000_000, 0.0, 0.9))
+    done = calibrate(late, first=500_000, cap=4_000_000)
+    for reach, decided in ((1_500_000, False), (2_500_000, True)):
+        for k, col in enumerate(late.columns):   # one seed finished, the others stopped
+            run = tmp_path / f"r{reach}/uniform/{col}"
+            run.mkdir(parents=True)
+            curve = late[col] if k == 0 else late[col][late.index <= reach + 100_000 * k]
+            pd.DataFrame({"step": curve.index, "metric": curve.to_numpy()}).to_csv(
+                run / "eval.csv", index=False)
+            (run / "meta.json").write_text(json.dumps(
+                {"status": "finished" if k == 0 else "interrupted", "code_hash": "0" * 16}))
+        table, _, reached = load(tmp_path / f"r{reach}/uniform", any_code=True)
+        assert reached == reach + 100_000 and table.index[-1] == reached
+        res = calibrate(table, first=500_000, cap=4_000_000, reach=reached)
+        if decided:
+            assert {k: res[k] for k in ("length", "quick", "reached")} == \
+                {k: done[k] for k in ("length", "quick", "reached")}
+        else:
+            assert res["quick"] is None and res["next"] == 2_000_000
+
+
 def test_a_calibration_of_other_training_code_is_refused(tmp_path):
     import json
     from analysis.calibrate_budget import load
@@ -273,8 +300,8 @@ def test_a_calibration_of_other_training_code_is_refused(tmp_path):
     (run / "eval.csv").write_text("step,metric\n0,0.0\n1000,0.5\n")
     with pytest.raises(SystemExit, match="trained with other code"):
         load(tmp_path / "uniform", any_code=False)
-    table, _ = load(tmp_path / "uniform", any_code=True)
-    assert list(table.index) == [0, 1000]
+    table, _, reach = load(tmp_path / "uniform", any_code=True)
+    assert list(table.index) == [0, 1000] and reach is None
 
 
 def test_the_committed_budget_report_is_what_the_calibrations_give(capsys):
