@@ -19,16 +19,19 @@ friction:
   min_interval: 5
 calibration:                  # Uniform's long runs that set budgets.quick (conf/experiment/calibrate_budget.yaml)
   steps: 4000000               # the first length tested (then 8M, then the cap)
-  cap: 12000000                # trained to (one seed, ~2.5 h here)
+  cap: 12000000                # trained to (one seed: 0.4M-12M in 2 h 20 min here, beside another run)
   eval_every: 200000
   episodes: 30                 # so that one evaluation's noise (10 episodes: +-0.15) decides nothing
 budgets:                      # total env steps per run, by budget (conf/budget/)
   smoke: 4096
-  quick: 3850000              # env steps: the calibration rule (docs/design.md, "Budgets";
-                                # results/calibration/budgets.txt)
+  quick: 3850000              # env steps: the calibration rule on the earlier 4M calibration,
+                                # which had not plateaued (results/archive/calibration_v1/ant_maze);
+                                # Table 5's ant cells stay at it (docs/design.md, "Budgets")
   long: 10000000
-  plateau: null               # the calibration's plateau (or its 12M cap), once it has run
-                                # (results/plans/calibrations.md; budget=plateau)
+  plateau: 12000000           # the calibration's plateau: 4M and 8M fail the test (8M: 95%
+                                # upper rise +0.155 against 0.049), 12M passes (-0.020 against
+                                # 0.042; Uniform peaks at 0.733 at 5.2M, ends at 0.422); the
+                                # rule's quick on it would be 5.65M (results/calibration/budgets.txt)
 ppo: {}                       # overrides of conf/ppo/ppo.yaml for this domain
 rcg:
   episode_length: 2000          # the cap: iterations are sized as if every episode ran to it
