@@ -1,17 +1,17 @@
 domain:
-  name: ant_maze
+  name: point_maze
   table:
-    label: Ant Maze
+    label: Point Maze
     unit: '%'
-    order: 4
+    order: 2
   bench:
-    steps: 5000
-    target: 2000
+    steps: 30000
+    target: 20000
   env: {}
   mapping:
     start_distance:
       easy: 1.0
-      hard: 6.0
+      hard: 16.0
   performance: return
   initial_performance: 0.0
   target_performance: 0.5
@@ -22,32 +22,39 @@ domain:
     threshold: 0.8
   workers: 8
   friction:
-    min_interval: 5
+    min_interval: 10
   calibration:
-    steps: 4000000
-    cap: 12000000
-    eval_every: 200000
-    episodes: 30
+    steps: 3000000
+    cap: 3000000
+    eval_every: 50000
   budgets:
     smoke: 4096
-    quick: 3850000
-    long: 10000000
-    plateau: null
+    quick: 2050000
+    long: 5000000
   ppo: {}
   rcg:
-    episode_length: 2000
-    walk_action_repeat: 5
+    episode_length: 300
+    walk_action_repeat: 2
   plr:
     worker:
-      buffer_size: 26
-      min_fill: 13
+      buffer_size: 85
+      min_fill: 42
     shared:
-      buffer_size: 214
-      min_fill: 107
+      buffer_size: 683
+      min_fill: 341
 progression:
-  name: uniform
-  label: uniform
-  title: Uniform
+  name: schedule
+  label: schedule
+  complexities:
+  - 0.75
+  - 0.5
+  - 0.25
+  - 1.0
+  starts:
+  - 0
+  - 128125
+  - 256250
+  - 384375
 baseline:
   name: none
 noise:
@@ -75,17 +82,17 @@ ppo:
   features_extractor: null
   normalize_reward: true
 schema: 2
-seed: 100
+seed: 821328062
 workers: 8
 vec_env: dummy
-total_steps: 12000000
-eval_every: 200000
+total_steps: 845625
+eval_every: 845625
 eval_episodes: 30
 checkpoint_every: null
-eval_from: null
+eval_from: 845625
 progress_bar: false
 torch_threads: 1
 torch_mkldnn: true
 replace: false
-method: uniform
-out_dir: outputs/ant_maze/uniform/seed=100
+method: hts_cr_scores_x5
+out_dir: outputs/point_maze/hts_cr_scores_x5/seed=0
