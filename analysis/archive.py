@@ -44,6 +44,7 @@ finished scores instead (above).
 from __future__ import annotations
 
 import argparse
+import gzip
 import json
 import shutil
 from pathlib import Path
@@ -51,8 +52,7 @@ from pathlib import Path
 
 from analysis.collect import ARCHIVE_DIGITS as DIGITS
 from runner.folder import run_folders, trained_otherwise
-from runner.io import write_atomic
-from runner.io import read_meta
+from runner.io import read_meta, write_atomic
 
 KEEP = ("config.yaml", "meta.json", "eval.csv", "rcg.csv", "hts_cr_search.csv")
 SUB_KEEP = ("config.yaml", "meta.json", "eval.csv")
@@ -236,7 +236,6 @@ def _finished(*folders: Path) -> bool:
 def _gzip(src: Path, dst: Path, unzip: bool = False) -> None:
     """``src`` gzipped into ``dst`` (no time stamp: the same bytes give the same file), or
     with ``unzip`` the other way."""
-    import gzip
     with (gzip.open(src, "rb") if unzip else open(src, "rb")) as f, \
             (open(dst, "wb") if unzip else gzip.GzipFile(dst, "wb", mtime=0)) as z:
         shutil.copyfileobj(f, z)
