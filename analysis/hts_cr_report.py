@@ -9,7 +9,9 @@ bridges within a phase, and which it does not, is read, not guessed:
 
     python -m analysis.hts_cr_report results/runs/*/hts_cr/seed=* --out results/hts_cr
 
-writes ``results/hts_cr_finals.csv`` and ``results/hts_cr_phases.csv``."""
+writes ``results/hts_cr_finals.csv`` and ``results/hts_cr_phases.csv``. A search that has
+scored no curriculum yet (an unfinished one, archived with its first scoring runs) has no
+row: it is named and left out."""
 
 from __future__ import annotations
 
@@ -61,6 +63,15 @@ def finals(run: Path, fixed_root: Path = FIXED) -> dict:
     return row
 
 
+def has_score(run: Path) -> bool:
+    """Whether the run's search has scored a curriculum (its log has a choice)."""
+    try:
+        best_scored(pd.read_csv(Path(run) / "hts_cr_search.csv"))
+    except ValueError:
+        return False
+    return True
+
+
 def main(argv=None) -> tuple[pd.DataFrame, pd.DataFrame]:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("runs", nargs="+", type=Path, help="HTS-CR run folders")
@@ -69,6 +80,13 @@ def main(argv=None) -> tuple[pd.DataFrame, pd.DataFrame]:
     runs = [r for r in args.runs if (r / "hts_cr_search.csv").exists()]
     if not runs:
         raise SystemExit("no HTS-CR run (hts_cr_search.csv) among those given")
+    unscored = [r for r in runs if not has_score(r)]
+    if unscored:
+        print(f"left out {len(unscored)} searches that have scored no curriculum yet: "
+              + ", ".join("/".join(r.parts[-3:]) for r in unscored))
+    runs = [r for r in runs if r not in unscored]
+    if not runs:
+        raise SystemExit("no HTS-CR search among those given has scored a curriculum")
     table = pd.DataFrame([finals(r) for r in runs])
     steps = pd.DataFrame([r for run in runs for r in phases(run)])
     if args.out:

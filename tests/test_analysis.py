@@ -362,3 +362,21 @@ def test_every_method_of_a_figure_has_its_own_colour_and_a_search_one_for_both_r
     assert len(set(colors.values())) == len({m.removesuffix("_best_score") for m in rows})
     many = method_colors([f"m{i}" for i in range(12)])     # past tab10's ten
     assert len(set(many.values())) == 12
+
+
+def test_the_hts_cr_report_names_and_leaves_out_a_search_that_has_scored_nothing(tmp_path, capsys):
+    """An unfinished search archived with its first scoring runs, before its first score,
+    has no row in the report (``make traces`` goes on), and the report says so."""
+    from analysis.hts_cr_report import main
+    done = fake_run(tmp_path, "point_maze", "hts_cr", 0, [0.5, 0.7], progression="schedule",
+                    baseline="hts_cr")
+    fresh = fake_run(tmp_path, "point_maze", "hts_cr", 1, [0.0], progression="schedule",
+                     baseline="hts_cr", status="running")
+    (fresh / "hts_cr_search.csv").write_text(
+        "evaluation,curriculum,score,tiebreak,env_steps,best_so_far,best_curriculum\n")
+    table, _ = main([str(done), str(fresh), "--out", str(tmp_path / "hts_cr")])
+    assert table.seed.tolist() == [0] and table.best_curriculum.tolist() == ["0-0.5"]
+    assert "left out 1 searches that have scored no curriculum yet: point_maze/hts_cr/seed=1" \
+        in capsys.readouterr().out
+    with pytest.raises(SystemExit, match="scored a curriculum"):
+        main([str(fresh)])
