@@ -48,7 +48,8 @@ def _frame():
             for seed, v in enumerate(vals):
                 for step, metric in ((0, 0.0), (10, v), (20, v / 2)):
                     rows.append({"domain": d, "method": m, "baseline": base, "run": f"{d}{m}{seed}",
-                                 "step": step, "metric": metric, "unit": "%", "label": m})
+                                 "seed": seed, "step": step, "metric": metric, "unit": "%",
+                                 "label": m})
     return pd.DataFrame(rows)
 
 
@@ -87,3 +88,15 @@ def test_the_ablations_variants_are_not_aggregated():
     assert "Speed" not in aggregate_table(pd.concat([df, speed]), "make tables")
     # (speed has runs on both domains, as sampling: only the filter leaves it out)
     assert set(profiles(pd.concat([df, speed]))) == {"friction_sampling", "uniform"}
+
+
+def test_seeds_the_seed_plan_added_to_some_cells_do_not_weigh_their_domain_more():
+    """Friction with 20 more seeds on one domain (seeds 5-24, all at 1.0) would tilt its
+    pool toward that domain; the aggregate reads seeds 0-4 of every cell."""
+    df = _frame()
+    extra = df[(df.method == "friction_sampling") & (df.domain == "point_maze") & (df.seed == 0)]
+    more = pd.concat([df, *(extra.assign(seed=s, run=f"point_mazefriction_sampling{s}")
+                            for s in range(5, 25))])
+    assert aggregate_table(more, "make tables") == aggregate_table(df, "make tables")
+    assert profiles(more).keys() == profiles(df).keys()
+    assert all((profiles(more)[k] == profiles(df)[k]).all() for k in profiles(df))
