@@ -10,7 +10,11 @@ and RCG's ``rcg.csv`` / HTS-CR's ``hts_cr_search.csv``, and, thinned and gzipped
 per-episode ``curriculum.csv`` and a teacher's ``teacher.csv`` (no checkpoints or
 models): ``curriculum.csv.gz`` keeps the columns the scripts read (``THIN``) at 4
 significant digits, about 300 kB for a 1M-step grid-world run of 74k episodes, 70 kB
-for a point-maze run. Finished runs are archived once (a run whose archived
+for a point-maze run. Only seeds 0-4 of a cell (``layout.SEEDS``, the seeds every cell
+is run on) keep these logs: from a cell's sixth seed on (the seed plan's, the grid
+world's 50) the small files suffice and the logs stay in ``outputs/`` (runs archived
+before this rule keep theirs), so 50 grid-world seeds add about 3 kB a run, not 160 kB.
+Finished runs are archived once (a run whose archived
 ``meta.json`` is the same is skipped); so is an unfinished HTS-CR search, with the
 scores it has finished (each scoring run's config, meta and evaluation, and its
 tie-break, the mean training performance on the target, written into its meta), so a
@@ -51,6 +55,7 @@ from pathlib import Path
 
 
 from analysis.collect import ARCHIVE_DIGITS as DIGITS
+from analysis.layout import SEEDS as LOGGED_SEEDS
 from runner.folder import run_folders, trained_otherwise
 from runner.io import read_meta, write_atomic
 
@@ -75,10 +80,20 @@ def _copy(src: Path, dst: Path, names) -> int:
     return size
 
 
+def _keeps_logs(path: Path) -> bool:
+    """Whether the archive keeps the per-episode logs of the run at ``path`` (or of its
+    final run, under it): seeds 0 to ``LOGGED_SEEDS - 1`` (the module's docstring)."""
+    seed = next((p for p in reversed(path.parts) if p.startswith("seed=")), None)
+    return seed is None or int(seed.split("=")[1]) < LOGGED_SEEDS
+
+
 def _thin(src: Path, dst: Path) -> int:
-    """Each per-episode log of ``THIN`` in ``src``, its columns kept, to ``<name>.gz``."""
+    """Each per-episode log of ``THIN`` in ``src``, its columns kept, to ``<name>.gz``
+    (none where ``dst`` is a seed past ``LOGGED_SEEDS``)."""
     import pandas as pd
     size = 0
+    if not _keeps_logs(dst):
+        return size
     for name, columns in THIN.items():
         if not (src / name).exists():
             continue
@@ -107,11 +122,12 @@ def _archive_search(run: Path, dst: Path) -> int:
 
 def _archived(run: Path, copy: Path) -> bool:
     """``copy`` holds finished ``run`` already: the same ``meta.json``, its logs thinned
-    (an HTS-CR run's final run too)."""
+    where the archive keeps them (an HTS-CR run's final run too)."""
     meta = copy / "meta.json"
     final = run / "final"
     return (meta.exists() and meta.read_bytes() == (run / "meta.json").read_bytes()
-            and all((copy / f"{name}.gz").exists() for name in THIN if (run / name).exists())
+            and (not _keeps_logs(copy)
+                 or all((copy / f"{name}.gz").exists() for name in THIN if (run / name).exists()))
             and (not final.exists() or _archived(final, copy / "final")))
 
 

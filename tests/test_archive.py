@@ -60,6 +60,22 @@ def test_archive_keeps_small_files_and_a_thinned_gzipped_log(tmp_path):
     assert gzip.decompress(before).startswith(b"step,worker,complexity,performance\n")
 
 
+
+def test_a_cells_sixth_seed_on_is_archived_without_its_per_episode_logs(tmp_path):
+    """Seeds 0-4 keep their thinned logs; seed 5 on keeps the small files only (the 50
+    grid-world seeds), and archiving again finds it already there."""
+    for seed in (4, 5, 12):
+        with_curriculum(fake_run(tmp_path / "outputs", "gridworld", "uniform", seed, [0.0, 1.0]))
+    counts = archive(tmp_path / "outputs", tmp_path / "runs")
+    assert counts["finished"] == 3
+    cell = tmp_path / "runs/gridworld/uniform"
+    assert (cell / "seed=4/curriculum.csv.gz").is_file()
+    for seed in (5, 12):
+        assert sorted(p.name for p in (cell / f"seed={seed}").iterdir()) == [
+            "config.yaml", "eval.csv", "meta.json"]
+    again = archive(tmp_path / "outputs", tmp_path / "runs")
+    assert again["finished"] == 0 and again["unchanged"] == 3
+
 def _search(run, curriculum: str, total_steps: int):
     """``run`` given one finished scoring run of ``curriculum``."""
     sub = run / "search" / f"000_{curriculum}" / "run_0"
