@@ -101,15 +101,40 @@ def budgets_of(cfg) -> float:
     return 1 + float(OmegaConf.select(cfg, "baseline.score_scale") or 1) * (m - 1)
 
 
+def compose_seeds(override_lists) -> list:
+    """``runner.compose.compose_all``'s configs, Hydra composing once per list of
+    overrides but its ``seed=``: a run's seed picks no config group (only ``seed`` and
+    what interpolates it, the run's folder), so the others are that config with their
+    seed set. A plan of 50 seeds a cell composes a fiftieth as often (a compose takes a
+    second or more here)."""
+    import copy
+    from runner.compose import compose_all
+    lists = [list(o) for o in override_lists]
+    def rest(o):   # a list without seed= keeps its config's own seed: composed apart
+        return (tuple(x for x in o if not x.startswith("seed=")),
+                any(x.startswith("seed=") for x in o))
+    firsts = {}
+    for o in lists:
+        firsts.setdefault(rest(o), o)
+    composed = dict(zip(firsts, compose_all(firsts.values())))
+    out = []
+    for o in lists:
+        cfg = copy.deepcopy(composed[rest(o)])
+        for x in o:
+            if x.startswith("seed="):
+                cfg.seed = int(x.split("=", 1)[1])
+        out.append(cfg)
+    return out
+
+
 def planned(plans: list[Path]) -> list[tuple[Path, str | None, float, object]]:
     """Every run the plans name, once: its folder below ``outputs/``, why its method
     does not apply to its domain (``None`` where it does; the sweep skips it otherwise),
     its env steps in budgets T (HTS-CR's ``budget_multiplier``, else 1) and its config."""
-    from runner.compose import compose_all
     from runner.methods import METHODS
     runs = [run for p in plans for line in plan_lines(p) for run in expand(line)]
     seen, out = set(), []
-    for cfg in compose_all(["progress_bar=false", *run] for run in runs):
+    for cfg in compose_seeds(["progress_bar=false", *run] for run in runs):
         rel = Path(cfg.out_dir).relative_to("outputs")
         if rel not in seen:
             seen.add(rel)
