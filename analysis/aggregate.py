@@ -27,10 +27,10 @@ import pandas as pd
 from scipy import stats
 
 from analysis.collect import repo_config
+from analysis.layout import SEEDS as AGGREGATE_SEEDS   # seeds 0-4 (the module's docstring)
 from analysis.layout import comparison_runs
 
 REFERENCE = "friction_sampling"
-AGGREGATE_SEEDS = 5   # seeds 0 to 4 of every run's cell (the module's docstring)
 
 
 def iqm(x) -> float:

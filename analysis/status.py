@@ -109,20 +109,20 @@ def compose_seeds(override_lists) -> list:
     second or more here)."""
     import copy
     from runner.compose import compose_all
-    lists = [list(o) for o in override_lists]
-    def rest(o):   # a list without seed= keeps its config's own seed: composed apart
-        return (tuple(x for x in o if not x.startswith("seed=")),
-                any(x.startswith("seed=") for x in o))
+    runs = []   # (the overrides but seed=, its seed or None: the config's own, composed apart)
+    for o in override_lists:
+        seeds = [int(x.split("=", 1)[1]) for x in o if x.startswith("seed=")]
+        runs.append(((tuple(x for x in o if not x.startswith("seed=")), bool(seeds)),
+                     seeds[-1] if seeds else None, list(o)))
     firsts = {}
-    for o in lists:
-        firsts.setdefault(rest(o), o)
+    for key, _, o in runs:
+        firsts.setdefault(key, o)
     composed = dict(zip(firsts, compose_all(firsts.values())))
     out = []
-    for o in lists:
-        cfg = copy.deepcopy(composed[rest(o)])
-        for x in o:
-            if x.startswith("seed="):
-                cfg.seed = int(x.split("=", 1)[1])
+    for key, seed, _ in runs:
+        cfg = copy.deepcopy(composed[key])
+        if seed is not None:
+            cfg.seed = seed
         out.append(cfg)
     return out
 

@@ -60,7 +60,6 @@ def test_archive_keeps_small_files_and_a_thinned_gzipped_log(tmp_path):
     assert gzip.decompress(before).startswith(b"step,worker,complexity,performance\n")
 
 
-
 def test_a_cells_sixth_seed_on_is_archived_without_its_per_episode_logs(tmp_path):
     """Seeds 0-4 keep their thinned logs; seed 5 on keeps the small files only (the 50
     grid-world seeds), and archiving again finds it already there."""
@@ -75,6 +74,7 @@ def test_a_cells_sixth_seed_on_is_archived_without_its_per_episode_logs(tmp_path
             "config.yaml", "eval.csv", "meta.json"]
     again = archive(tmp_path / "outputs", tmp_path / "runs")
     assert again["finished"] == 0 and again["unchanged"] == 3
+
 
 def _search(run, curriculum: str, total_steps: int):
     """``run`` given one finished scoring run of ``curriculum``."""

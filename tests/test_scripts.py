@@ -220,7 +220,6 @@ def test_sweep_status_expands_a_plan_and_costs_what_is_left(tmp_path):
     assert _seeds(["0", "1", "2", "3", "7*", "8*", "9", "11"]) == "0-3,7-8*,9,11"
 
 
-
 def test_a_plans_runs_composed_once_per_cell_are_the_configs_hydra_composes():
     """``make status`` composes a cell once and sets each run's seed: every value, the
     run's folder included, is what Hydra composes for that seed (an experiment's seed
@@ -237,6 +236,7 @@ def test_a_plans_runs_composed_once_per_cell_are_the_configs_hydra_composes():
     for a, b in zip(fast, slow):
         assert OmegaConf.to_container(a, resolve=True) == OmegaConf.to_container(b, resolve=True)
     assert [c.out_dir for c in fast][-3:] == [f"outputs/gridworld/hts_cr/seed={s}" for s in (7, 0, 12)]
+
 
 def test_policy_at_tells_a_policy_that_pushes_one_way_from_a_random_one(tmp_path):
     import torch
