@@ -14,6 +14,10 @@ for a point-maze run. Only seeds 0-4 of a cell (``layout.SEEDS``, the seeds ever
 is run on) keep these logs: from a cell's sixth seed on (the seed plan's, the grid
 world's 50) the small files suffice and the logs stay in ``outputs/`` (runs archived
 before this rule keep theirs), so 50 grid-world seeds add about 3 kB a run, not 160 kB.
+Such a seed keeps instead, in ``curriculum_summary.json`` (under 1 kB), the training
+figures ``make traces`` computes from a log (``analysis/traces.py``: the mean complexity
+and performance by quarter of the budget, the target's episodes), computed from its whole
+log, so a failed seed's curriculum can still be read from the archive.
 Finished runs are archived once (a run whose archived
 ``meta.json`` is the same is skipped); so is an unfinished HTS-CR search, with the
 scores it has finished (each scoring run's config, meta and evaluation, and its
@@ -56,14 +60,16 @@ from pathlib import Path
 
 from analysis.collect import ARCHIVE_DIGITS as DIGITS
 from analysis.layout import SEEDS as LOGGED_SEEDS
+from analysis.traces import SUMMARY, curriculum_figures
 from runner.folder import run_folders, trained_otherwise
-from runner.io import read_meta, write_atomic
+from runner.io import read_meta, write_atomic, write_json
 
 KEEP = ("config.yaml", "meta.json", "eval.csv", "rcg.csv", "hts_cr_search.csv")
 SUB_KEEP = ("config.yaml", "meta.json", "eval.csv")
 # per-episode logs of a finished run -> the columns kept (None: all), gzipped
 THIN = {"curriculum.csv": ["step", "worker", "complexity", "performance"],
         "teacher.csv": None}
+SUMMARY_PARTS = 4   # a seed kept without its log keeps its training figures by quarter
 
 
 def _status(run: Path) -> str | None:
@@ -88,11 +94,17 @@ def _keeps_logs(path: Path) -> bool:
 
 
 def _thin(src: Path, dst: Path) -> int:
-    """Each per-episode log of ``THIN`` in ``src``, its columns kept, to ``<name>.gz``
-    (none where ``dst`` is a seed past ``LOGGED_SEEDS``)."""
+    """Each per-episode log of ``THIN`` in ``src``, its columns kept, to ``<name>.gz``;
+    where ``dst`` is a seed past ``LOGGED_SEEDS``, the training figures of ``make traces``
+    computed from the log instead (``SUMMARY``)."""
     import pandas as pd
     size = 0
     if not _keeps_logs(dst):
+        if (src / "curriculum.csv").exists():
+            figures = curriculum_figures(pd.read_csv(src / "curriculum.csv"),
+                                         read_meta(src)["total_steps"], SUMMARY_PARTS)
+            write_json(dst / SUMMARY, {"parts": SUMMARY_PARTS, **figures})
+            size += (dst / SUMMARY).stat().st_size
         return size
     for name, columns in THIN.items():
         if not (src / name).exists():
@@ -125,9 +137,10 @@ def _archived(run: Path, copy: Path) -> bool:
     where the archive keeps them (an HTS-CR run's final run too)."""
     meta = copy / "meta.json"
     final = run / "final"
+    kept = ([f"{name}.gz" for name in THIN if (run / name).exists()] if _keeps_logs(copy)
+            else [SUMMARY] if (run / "curriculum.csv").exists() else [])
     return (meta.exists() and meta.read_bytes() == (run / "meta.json").read_bytes()
-            and (not _keeps_logs(copy)
-                 or all((copy / f"{name}.gz").exists() for name in THIN if (run / name).exists()))
+            and all((copy / name).exists() for name in kept)
             and (not final.exists() or _archived(final, copy / "final")))
 
 

@@ -2,7 +2,9 @@
 its step) and last value; the training episodes' mean complexity and mean performance in
 each quarter of the budget; and, from ``analysis/target_episodes.py``, the first step at
 the target and the episodes played there. It reads ``eval.csv``, ``curriculum.csv`` and
-``meta.json`` only, so it works on the thinned archive as on ``outputs/``.
+``meta.json`` only, so it works on the thinned archive as on ``outputs/``; for a seed the
+archive keeps without its log, the training figures are those the archive computed from
+the log in ``curriculum_summary.json`` (by quarter; none with other ``--parts``).
 
     python -m analysis.traces results/runs/ant_maze/friction_sampling/seed=*
     python -m analysis.traces outputs/predator_prey/*/seed=* --parts 5
@@ -21,6 +23,10 @@ from analysis.collect import eval_path, run_file
 from analysis.target_episodes import target_columns
 from runner.folder import wall_whole
 from runner.io import read_json
+
+
+# the figures of curriculum_figures, kept by the archive where it keeps no log
+SUMMARY = "curriculum_summary.json"
 
 
 def budget_part(step: pd.Series, total: int, parts: int) -> pd.Series:
@@ -46,14 +52,28 @@ def run_traces(run: Path, parts: int = 4) -> dict:
            "wall_whole": wall_whole(meta), "attempts": meta.get("attempts"),
            "commit": str(meta.get("git_commit", ""))[:7]}
     cur_file = run_file(run, "curriculum.csv")
-    if cur_file is None:
+    if cur_file is not None:
+        row.update(curriculum_figures(pd.read_csv(cur_file), meta["total_steps"], parts))
         return row
-    total = meta["total_steps"]
-    cur = pd.read_csv(cur_file)
+    kept = run_file(run, SUMMARY)   # a seed archived without its log (analysis/archive.py)
+    if kept is not None:
+        figures = read_json(kept)
+        if figures.pop("parts") == parts:
+            row.update(figures)
+    return row
+
+
+def curriculum_figures(cur: pd.DataFrame, total: int, parts: int = 4) -> dict:
+    """A run's training figures from its ``curriculum.csv`` (read) and ``total_steps``:
+    the mean complexity and performance of the episodes in each of ``parts`` equal spans
+    of the budget (None where a span has none) and the target's figures
+    (``analysis/target_episodes.py``)."""
+    row = {}
     by_part = cur.groupby(budget_part(cur.step, total, parts))
     for name, col in (("c", "complexity"), ("perf", "performance")):
         means = by_part[col].mean().reindex(range(parts))
-        row.update({f"{name}_{i + 1}": float(v) for i, v in means.items()})
+        row.update({f"{name}_{i + 1}": None if np.isnan(v) else float(v)
+                    for i, v in means.items()})
     target = target_columns(cur)
     row.update({k: target[k] for k in ("episodes", "target_episodes", "first_target_step",
                                        "target_performance")})

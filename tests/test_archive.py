@@ -61,19 +61,37 @@ def test_archive_keeps_small_files_and_a_thinned_gzipped_log(tmp_path):
 
 
 def test_a_cells_sixth_seed_on_is_archived_without_its_per_episode_logs(tmp_path):
-    """Seeds 0-4 keep their thinned logs; seed 5 on keeps the small files only (the 50
-    grid-world seeds), and archiving again finds it already there."""
+    """Seeds 0-4 keep their thinned logs; seed 5 on keeps the small files and its
+    training figures only (the 50 grid-world seeds), which ``make traces`` reads as it
+    would the log; archiving again finds it already there."""
+    from analysis.traces import run_traces
     for seed in (4, 5, 12):
-        with_curriculum(fake_run(tmp_path / "outputs", "gridworld", "uniform", seed, [0.0, 1.0]))
+        run = with_curriculum(fake_run(tmp_path / "outputs", "gridworld", "uniform", seed,
+                                       [0.0, 1.0]), episodes=40 + seed)
+        meta = json.loads((run / "meta.json").read_text())
+        (run / "meta.json").write_text(json.dumps({**meta, "total_steps": 4000}))
     counts = archive(tmp_path / "outputs", tmp_path / "runs")
     assert counts["finished"] == 3
     cell = tmp_path / "runs/gridworld/uniform"
     assert (cell / "seed=4/curriculum.csv.gz").is_file()
     for seed in (5, 12):
-        assert sorted(p.name for p in (cell / f"seed={seed}").iterdir()) == [
-            "config.yaml", "eval.csv", "meta.json"]
+        kept = cell / f"seed={seed}"
+        assert sorted(p.name for p in kept.iterdir()) == [
+            "config.yaml", "curriculum_summary.json", "eval.csv", "meta.json"]
+        run = tmp_path / f"outputs/gridworld/uniform/seed={seed}"
+        whole, read = run_traces(run), run_traces(kept)
+        # 40 + seed episodes 25 steps apart: none in the last two quarters of 4000 steps
+        assert read["episodes"] == 40 + seed and read["c_2"] > read["c_1"]
+        assert read["c_3"] is None and read["perf_4"] is None
+        assert {k: v for k, v in read.items() if k != "run"} == \
+            {k: v for k, v in whole.items() if k != "run"}
+        assert "c_1" not in run_traces(kept, parts=5)   # kept by quarter only
     again = archive(tmp_path / "outputs", tmp_path / "runs")
     assert again["finished"] == 0 and again["unchanged"] == 3
+    # a seed archived before its figures were kept gets them on the next pass
+    (cell / "seed=12/curriculum_summary.json").unlink()
+    again = archive(tmp_path / "outputs", tmp_path / "runs")
+    assert again["finished"] == 1 and (cell / "seed=12/curriculum_summary.json").is_file()
 
 
 def _search(run, curriculum: str, total_steps: int):
