@@ -60,7 +60,7 @@ from pathlib import Path
 
 from analysis.collect import ARCHIVE_DIGITS as DIGITS
 from analysis.layout import SEEDS as LOGGED_SEEDS
-from analysis.traces import SUMMARY, curriculum_figures
+from analysis.traces import QUARTERS, SUMMARY, curriculum_figures
 from runner.folder import run_folders, trained_otherwise
 from runner.io import read_meta, write_atomic, write_json
 
@@ -69,7 +69,6 @@ SUB_KEEP = ("config.yaml", "meta.json", "eval.csv")
 # per-episode logs of a finished run -> the columns kept (None: all), gzipped
 THIN = {"curriculum.csv": ["step", "worker", "complexity", "performance"],
         "teacher.csv": None}
-SUMMARY_PARTS = 4   # a seed kept without its log keeps its training figures by quarter
 
 
 def _status(run: Path) -> str | None:
@@ -102,8 +101,8 @@ def _thin(src: Path, dst: Path) -> int:
     if not _keeps_logs(dst):
         if (src / "curriculum.csv").exists():
             figures = curriculum_figures(pd.read_csv(src / "curriculum.csv"),
-                                         read_meta(src)["total_steps"], SUMMARY_PARTS)
-            write_json(dst / SUMMARY, {"parts": SUMMARY_PARTS, **figures})
+                                         read_meta(src)["total_steps"], QUARTERS)
+            write_json(dst / SUMMARY, {"parts": QUARTERS, **figures})
             size += (dst / SUMMARY).stat().st_size
         return size
     for name, columns in THIN.items():

@@ -25,8 +25,9 @@ from runner.folder import wall_whole
 from runner.io import read_json
 
 
-# the figures of curriculum_figures, kept by the archive where it keeps no log
+# the figures of curriculum_figures by QUARTERS, kept by the archive where it keeps no log
 SUMMARY = "curriculum_summary.json"
+QUARTERS = 4   # make traces' spans of the budget, and the summary's
 
 
 def budget_part(step: pd.Series, total: int, parts: int) -> pd.Series:
@@ -41,7 +42,7 @@ def run_where(run: Path) -> dict:
             "seed": int(run.name.split("=")[1])}
 
 
-def run_traces(run: Path, parts: int = 4) -> dict:
+def run_traces(run: Path, parts: int = QUARTERS) -> dict:
     """One run's row. The budget is the run's ``total_steps`` (``meta.json``), cut into
     ``parts`` equal spans by the env step an episode ended at."""
     ev = pd.read_csv(eval_path(run))
@@ -63,7 +64,7 @@ def run_traces(run: Path, parts: int = 4) -> dict:
     return row
 
 
-def curriculum_figures(cur: pd.DataFrame, total: int, parts: int = 4) -> dict:
+def curriculum_figures(cur: pd.DataFrame, total: int, parts: int = QUARTERS) -> dict:
     """A run's training figures from its ``curriculum.csv`` (read) and ``total_steps``:
     the mean complexity and performance of the episodes in each of ``parts`` equal spans
     of the budget (None where a span has none) and the target's figures
@@ -84,7 +85,7 @@ def main(argv=None) -> pd.DataFrame:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("runs", nargs="+", type=Path,
                     help="run folders (with eval.csv and meta.json), under outputs/ or archived")
-    ap.add_argument("--parts", type=int, default=4,
+    ap.add_argument("--parts", type=int, default=QUARTERS,
                     help="equal spans of the budget for the training means (default: quarters)")
     ap.add_argument("--out", type=Path, default=None,
                     help="write every run's row to this CSV (domain, method, seed first) "
